@@ -1,0 +1,3 @@
+#include <iostream>
+#include "common/version.h"
+int main() { std::cout << filosim::version() << "\n"; }

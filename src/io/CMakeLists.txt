@@ -1,0 +1,3 @@
+filosim_add_module(io
+  SOURCES atomic_file.cpp
+  PUBLIC_DEPS filosim::common)
