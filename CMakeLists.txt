@@ -52,6 +52,7 @@ foreach(module IN LISTS FILOSIM_MODULES)
   endif()
 endforeach()
 add_subdirectory(src/app)
+add_subdirectory(tools/bench)
 
 if(FILOSIM_BUILD_TESTS)
   enable_testing()

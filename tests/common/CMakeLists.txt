@@ -1,3 +1,3 @@
 filosim_add_test_suite(common
-  SOURCES test_random.cpp test_units.cpp test_error.cpp
+  SOURCES test_gradient_noise.cpp test_random.cpp test_units.cpp test_error.cpp
   LIBS filosim::common)

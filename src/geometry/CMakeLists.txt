@@ -1,0 +1,3 @@
+filosim_add_module(geometry
+  SOURCES closest_points.cpp
+  PUBLIC_DEPS filosim::common filosim::scene)

@@ -1,0 +1,3 @@
+filosim_add_module(mechanics
+  SOURCES component.cpp
+  PUBLIC_DEPS filosim::common filosim::geometry)

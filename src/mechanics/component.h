@@ -1,0 +1,55 @@
+#pragma once
+// A mechanical component (a cell body or a filopodium) as the constraint layer sees it
+// (ARCHITECTURE.md, "Mechanics"; paper Sect. 2.3, eq. 3–4).
+//
+// One step of linearised implicit Euler, with K = −∂f_el/∂x the SPD tangent stiffness and
+// D = r_M M + r_K K the Rayleigh damping:
+//
+//     A = M + h D + h² K,     A Δv = h (f_ext + f_el(x_t) − D v_t − h K v_t) + Hᵀ λ
+//
+// λ is a constraint impulse [pN·s]. The step is split as the paper does: free_motion() solves
+// with λ = 0 and moves the component to its free state (v_free = v_t + Δv_free,
+// x_free = x_t + h v_free); the constraint layer then computes compliances with solve() and
+// applies the correction with apply_impulse(): Δv_c = A⁻¹ Hᵀλ, v = v_free + Δv_c,
+// x = x_free + h Δv_c.
+//
+// The generalised velocity space of a component is its free DoFs: 3 per body node that is not
+// kinematic (driven cores are eliminated), 6 per beam node (linear velocity then angular
+// velocity, both in world axes). Constraint rows (H) are written in that space.
+#include "common/types.h"
+
+namespace filosim {
+
+enum class StepStatus {
+  ok,
+  not_positive_definite,  ///< the factorisation of A failed
+  not_finite,             ///< NaN or Inf in the system or its solution
+};
+
+const char* to_string(StepStatus s);
+
+class Component {
+ public:
+  virtual ~Component() = default;
+
+  /// Number of free velocity DoFs (columns of this component's block of H).
+  virtual Eigen::Index dof_count() const = 0;
+
+  /// Assembles and factorises A at the current state, solves the free motion and moves the
+  /// component to its free state. The factorisation is kept for solve() and apply_impulse().
+  virtual StepStatus free_motion(double h) = 0;
+
+  /// out = A⁻¹ rhs for a dof_count() × k block, with this step's factorisation.
+  virtual void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const = 0;
+
+  /// The constraint correction for a generalised impulse g = Hᵀλ (dof_count() entries):
+  /// Δv = A⁻¹ g, v += Δv, x += h Δv (rotations through the exponential map).
+  virtual void apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) = 0;
+
+  /// ½ vᵀ M v with the (floored) mass matrix [pN·µm].
+  virtual double kinetic_energy() const = 0;
+  /// Elastic energy at the current state [pN·µm].
+  virtual double elastic_energy() const = 0;
+};
+
+}  // namespace filosim

@@ -1,0 +1,3 @@
+filosim_add_module(scene
+  SOURCES scene.cpp
+  PUBLIC_DEPS filosim::common)
