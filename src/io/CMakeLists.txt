@@ -1,3 +1,4 @@
 filosim_add_module(io
-  SOURCES atomic_file.cpp
-  PUBLIC_DEPS filosim::common)
+  SOURCES atomic_file.cpp sha256.cpp
+  PUBLIC_DEPS filosim::common
+  PRIVATE_DEPS ext::openssl)

@@ -1,0 +1,44 @@
+// `filosim validate` prints the resolved scene; loading that text gives an identical Scene.
+#include <gtest/gtest.h>
+
+#include "every_key.h"
+#include "scene/loader.h"
+#include "scene/writer.h"
+
+namespace filosim {
+namespace {
+
+void expect_round_trip(const Scene& original, const std::filesystem::path& base) {
+  const std::string text = write_resolved_scene(original);
+  const Scene again = parse_scene(text, "resolved.toml", base);
+  EXPECT_TRUE(again == original) << text;
+  // And the resolved text is a fixed point.
+  EXPECT_EQ(write_resolved_scene(again), text);
+}
+
+TEST(SceneRoundTrip, PaperScenes) {
+  for (const char* name : {"two_cells"}) {
+    const Scene s = load_scene(std::string(FILOSIM_SOURCE_DIR) + "/scenes/paper/" + name + ".toml");
+    expect_round_trip(s, ".");
+  }
+}
+
+TEST(SceneRoundTrip, EveryKey) {
+  const auto dir = test::write_every_key_files();
+  const Scene s = parse_scene(test::kEveryKey, "every_key.toml", dir);
+  ASSERT_EQ(s.cells.size(), 2u);
+  EXPECT_EQ(s.cells[0].explicit_filopodia.size(), 1u);
+  EXPECT_EQ(s.obstacles.size(), 4u);
+  expect_round_trip(s, dir);
+}
+
+TEST(SceneRoundTrip, InequalityIsDetected) {
+  const auto dir = test::write_every_key_files();
+  Scene a = parse_scene(test::kEveryKey, "every_key.toml", dir);
+  Scene b = a;
+  b.cells[0].filopodia.tip_force.period_frames.max += 1;
+  EXPECT_FALSE(a == b);
+}
+
+}  // namespace
+}  // namespace filosim
