@@ -1,4 +1,4 @@
 filosim_add_module(io
-  SOURCES atomic_file.cpp sha256.cpp
+  SOURCES atomic_file.cpp ctc_tracks.cpp png.cpp preview.cpp sha256.cpp
   PUBLIC_DEPS filosim::common
-  PRIVATE_DEPS ext::openssl)
+  PRIVATE_DEPS ext::openssl ext::png)
