@@ -1,0 +1,3 @@
+filosim_add_test_suite(sim
+  SOURCES test_drivers.cpp
+  LIBS filosim::sim)
