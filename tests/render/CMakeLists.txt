@@ -1,0 +1,7 @@
+add_library(filosim_render_fixtures STATIC render_fixtures.cpp)
+target_include_directories(filosim_render_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(filosim_render_fixtures PUBLIC filosim::geometry PRIVATE filosim_warnings)
+
+filosim_add_test_suite(render
+  SOURCES test_body_particles.cpp
+  LIBS filosim::render filosim_render_fixtures ext::tbb)
