@@ -3,5 +3,5 @@ target_include_directories(filosim_render_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE
 target_link_libraries(filosim_render_fixtures PUBLIC filosim::geometry PRIVATE filosim_warnings)
 
 filosim_add_test_suite(render
-  SOURCES test_body_particles.cpp test_filopodium_particles.cpp
+  SOURCES test_body_particles.cpp test_filopodium_particles.cpp test_phantom.cpp test_tet_locator.cpp
   LIBS filosim::render filosim_render_fixtures ext::tbb)
