@@ -5,3 +5,8 @@ target_link_libraries(filosim_render_fixtures PUBLIC filosim::geometry PRIVATE f
 filosim_add_test_suite(render
   SOURCES test_body_particles.cpp test_filopodium_particles.cpp test_phantom.cpp test_tet_locator.cpp
   LIBS filosim::render filosim_render_fixtures ext::tbb)
+
+filosim_add_test_suite(render_heavy
+  SOURCES test_paper_scale.cpp
+  LIBS filosim::render filosim_render_fixtures ext::tbb
+  LABELS heavy)

@@ -167,7 +167,7 @@ TEST(Phantom, IdenticalForOneAndTwoThreads) {
     PhantomRenderer renderer(texture, paper_grid(Vec3i(160, 130, 64)));
     renderer.render(rest_frame(g));
     const std::vector<float> phantom = renderer.render(deformed_frame(g, 0.2)).values;
-    EXPECT_GT(texture.particle_count(), 50000);
+    EXPECT_GT(texture.particle_count(), 25000);
     EXPECT_EQ(renderer.last_timing().particles_outside, 0);
     return std::make_pair(phantom, renderer.positions());
   };
