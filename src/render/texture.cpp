@@ -31,7 +31,6 @@ Texture::Texture(const Geometry& geometry, const TextureSpec& spec, std::uint64_
   const RandomStream texture = RandomStream(seed).child("texture");
   const std::size_t cells = geometry.cells.size(), fils = geometry.filopodia.size();
   std::vector<std::unique_ptr<CellTextureDensity>> density(cells);
-  std::vector<std::unique_ptr<TetLocator>> locator(cells);
   bodies_.resize(cells);
   for (std::size_t c = 0; c < cells; ++c) {
     const CellGeometry& cell = geometry.cells[c];
@@ -41,11 +40,13 @@ Texture::Texture(const Geometry& geometry, const TextureSpec& spec, std::uint64_
     tets_.push_back(cell.mesh.tets);
     nodes_.push_back(cell.mesh.node_count());
   }
+  // A locator per cell that has filopodia, to keep their particles out of the body.
   std::vector<std::size_t> owner(fils);
+  std::vector<std::unique_ptr<TetLocator>> body(cells);
   for (std::size_t f = 0; f < fils; ++f) {
     owner[f] = cell_index(geometry, geometry.filopodia[f].cell);
-    if (!locator[owner[f]])
-      locator[owner[f]] = std::make_unique<TetLocator>(geometry.cells[owner[f]].mesh);
+    if (!body[owner[f]])
+      body[owner[f]] = std::make_unique<TetLocator>(geometry.cells[owner[f]].mesh);
     fil_nodes_.push_back(geometry.filopodia[f].node_count());
   }
   filopodia_.resize(fils);
@@ -54,20 +55,23 @@ Texture::Texture(const Geometry& geometry, const TextureSpec& spec, std::uint64_
     const RandomStream stream =
         texture.child("cell", static_cast<std::uint64_t>(fil.cell))
             .child("filopodium", static_cast<std::uint64_t>(fil.index_in_cell));
-    filopodia_[f] = seed_filopodium_particles(fil, *density[owner[f]], *locator[owner[f]], stream);
+    filopodia_[f] = seed_filopodium_particles(fil, *density[owner[f]], *body[owner[f]], stream);
   });
+  index_particles(geometry, owner);
+  seeding_seconds_ = clock.seconds();
+}
 
-  for (std::size_t c = 0; c < cells; ++c) {
+void Texture::index_particles(const Geometry& geometry, const std::vector<std::size_t>& owner) {
+  for (std::size_t c = 0; c < bodies_.size(); ++c) {
     body_offset_.push_back(static_cast<std::size_t>(total_));
     total_ += static_cast<std::int64_t>(bodies_[c].size());
     counts_.push_back({geometry.cells[c].label, static_cast<std::int64_t>(bodies_[c].size()), 0});
   }
-  for (std::size_t f = 0; f < fils; ++f) {
+  for (std::size_t f = 0; f < filopodia_.size(); ++f) {
     filopodium_offset_.push_back(static_cast<std::size_t>(total_));
     total_ += static_cast<std::int64_t>(filopodia_[f].size());
     counts_[owner[f]].filopodia += static_cast<std::int64_t>(filopodia_[f].size());
   }
-  seeding_seconds_ = clock.seconds();
 }
 
 void Texture::check_frame(const Frame& frame) const {

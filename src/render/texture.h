@@ -49,6 +49,8 @@ class Texture {
 
  private:
   void check_frame(const Frame& frame) const;
+  /// Offsets and per-cell counts; owner[f] is the index of filopodium f's cell.
+  void index_particles(const Geometry& geometry, const std::vector<std::size_t>& owner);
 
   std::vector<Mat4Xi> tets_;             ///< per cell, the rest mesh's tetrahedra
   std::vector<Eigen::Index> nodes_;      ///< per cell, node count

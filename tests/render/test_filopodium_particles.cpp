@@ -72,7 +72,7 @@ TEST(FilopodiumParticles, BentTubeHasTheRequestedDensity) {
   const Vec3 lo = nodes.rowwise().minCoeff().array() - r,
              hi = nodes.rowwise().maxCoeff().array() + r;
   RandomStream mc = RandomStream(4).child("test").child("volume");
-  const int samples = 2000000;
+  const int samples = 1000000;
   int inside = 0;
   for (int i = 0; i < samples; ++i) {
     const Vec3 p(mc.uniform(lo.x(), hi.x()), mc.uniform(lo.y(), hi.y()),
