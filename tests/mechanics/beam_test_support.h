@@ -5,6 +5,7 @@
 
 #include "common/random.h"
 #include "common/types.h"
+#include "mechanics/beam_chain.h"
 #include "mechanics/beam_element.h"
 #include "scene/scene.h"
 
@@ -34,5 +35,22 @@ BeamElementState perturbed(const BeamElementState& s, const VecX& delta);
 Quat random_rotation(RandomStream& rng, double max_angle_rad);
 /// The rigid motion x → R x + t, q → R q of a state.
 BeamElementState moved_rigidly(const BeamElementState& s, const Quat& rotation, const Vec3& shift);
+
+/// One step of a chain whose node 0 is clamped at (root_x, root_q), done as the constraint
+/// layer does it: free motion, then the impulse of the 6 root rows that makes node 0's
+/// violation vanish, λ = −(h H A⁻¹ Hᵀ)⁻¹ δ_free, applied through apply_impulse().
+StepStatus step_clamped(BeamChain& chain, double h, const Vec3& root_x, const Quat& root_q);
+
+/// Steps the clamped chain (node 0 held at its current pose) until no node moves by more than
+/// tolerance_um nor turns by more than tolerance_rad in a step; returns the number of steps, or
+/// −1 if max_steps were not enough.
+int relax_clamped(BeamChain& chain, double h, double tolerance_um, double tolerance_rad,
+                  int max_steps);
+
+/// The static equilibrium of the chain clamped at node 0 (eliminated) under its external
+/// loads, by Newton iterations with the assembled consistent tangent (dense), the loads applied
+/// in load_steps equal increments. Leaves the chain at rest there; returns the final residual
+/// norm (free DoFs, pN and pN·µm together).
+double solve_static_clamped(BeamChain& chain, int load_steps);
 
 }  // namespace filosim::test

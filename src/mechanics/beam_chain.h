@@ -1,0 +1,100 @@
+#pragma once
+// A filopodium as a chain of corotational Timoshenko beam elements (paper Sect. 2.2; design in
+// ARCHITECTURE.md, "Beam chains"), behind the constraint layer's Component interface.
+//
+// State per node: position x [µm], rotation q (unit quaternion, node axes → world), velocity
+// v = (linear [µm/s], angular ω [rad/s] in world axes); generalised DoF order node by node,
+// linear then angular. One step (component.h): with K the assembled Gauss–Newton tangent
+// (beam_element.h), D = r_M M + r_K K and the floored lumped masses M (beam_mass.h, inertia
+// turned with the node),
+//     A = (1 + h r_M) M + (h r_K + h²) K,   A Δv = h (f_ext + f_el − r_M M v − (r_K + h) K v),
+// A block tridiagonal, factorised once per step by block Cholesky (block_tridiagonal.h).
+// Positions advance by x += h v, rotations by q ← exp(h ω) q. The gyroscopic term ω × Iω is
+// left out of the linearised step: the motion is quasi-static and ω small.
+#include <vector>
+
+#include "common/types.h"
+#include "geometry/filopodium_geometry.h"
+#include "mechanics/beam_element.h"
+#include "mechanics/beam_mass.h"
+#include "mechanics/block_tridiagonal.h"
+#include "mechanics/component.h"
+#include "scene/scene.h"
+
+namespace filosim {
+
+using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+
+class BeamChain final : public Component {
+ public:
+  /// rest_positions: 3×n, n >= 2 [µm]; rest_rotations: n node frames, local x the centreline
+  /// tangent; radius_um > 0; material: E, ν, density and Rayleigh coefficients; the mass floor
+  /// min_mass_ratio (>= 0) × time_step_s² × rest stiffness diagonal is computed once here.
+  BeamChain(const Mat3X& rest_positions, const std::vector<Quat>& rest_rotations, double radius_um,
+            const Material& material, double time_step_s, double min_mass_ratio);
+  BeamChain(const FilopodiumGeometry& geometry, const Material& material, double time_step_s,
+            double min_mass_ratio);
+
+  // Component.
+  Eigen::Index dof_count() const override { return 6 * node_count(); }
+  /// On failure (status != ok) the state is left as it was.
+  StepStatus free_motion(double h) override;
+  void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const override;
+  void apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) override;
+  double kinetic_energy() const override;
+  double elastic_energy() const override;
+
+  /// H A⁻¹ Hᵀ for rows H (k × dof_count()) from this step's factorisation.
+  MatX compliance(const SparseRows& rows) const;
+
+  Eigen::Index node_count() const { return positions_.cols(); }
+  const Mat3X& positions() const { return positions_; }
+  const std::vector<Quat>& rotations() const { return rotations_; }
+  const Matrix6X& velocities() const { return velocities_; }  ///< 6×n
+  /// Replaces the state (e.g. on resume); rotations are normalised.
+  void set_state(const Mat3X& positions, const std::vector<Quat>& rotations,
+                 const Matrix6X& velocities);
+
+  /// The tip force [pN, world axes] on the last node, held until set again.
+  void set_tip_force(const Vec3& force_pn);
+  /// An external force [pN] and moment [pN·µm] (world axes) on one node, held until set again.
+  void set_external_load(Eigen::Index node, const Vec6& force_and_moment);
+  const Matrix6X& external_loads() const { return loads_; }
+
+  /// Generalised elastic forces at the current state: 6×n (force [pN], moment [pN·µm]).
+  Matrix6X elastic_forces() const;
+
+  const BeamSection& section() const { return section_; }
+  const std::vector<BeamElementRest>& elements() const { return elements_; }
+  const BeamNodeMass& node_mass(Eigen::Index i) const { return masses_[i]; }
+  /// Number of nodes whose mass or rotational inertia was raised to the floor.
+  Eigen::Index floored_node_count() const;
+  /// A of the last free_motion(), and its status.
+  const BlockTridiagonal& system_matrix() const { return system_; }
+  StepStatus factorization_status() const { return factor_.status(); }
+
+ private:
+  BeamElementState element_state(Eigen::Index e) const;
+  /// Elastic energy; K (Gauss–Newton) and f_el when asked for.
+  double assemble(BlockTridiagonal* stiffness, Matrix6X* forces) const;
+  /// The 6×6 mass block of node i at its current rotation.
+  Mat6 mass_block(Eigen::Index i) const;
+  /// x += h v, q ← exp(h ω) q for a generalised velocity v (6×n).
+  void advance(double h, const Matrix6X& velocity);
+
+  BeamSection section_;
+  Material material_;
+  std::vector<BeamElementRest> elements_;
+  std::vector<BeamNodeMass> masses_;
+
+  Mat3X positions_;
+  std::vector<Quat> rotations_;
+  Matrix6X velocities_;
+  Matrix6X loads_;
+
+  double step_ = 0.0;  // h of the last free_motion()
+  BlockTridiagonal system_;
+  BlockTridiagonalCholesky factor_;
+};
+
+}  // namespace filosim
