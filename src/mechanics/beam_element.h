@@ -58,7 +58,7 @@ Vec12 beam_energy_gradient(const BeamElementRest& rest, const BeamElementState& 
 /// K_GN = Bᵀ K̄ B, 12×12 symmetric positive semidefinite: the assembled tangent.
 Mat12 beam_gauss_newton_stiffness(const BeamElementRest& rest, const BeamElementState& state);
 /// K_c = ∂(∇E)/∂δ, 12×12, not symmetric (exact: automatic differentiation of the closed-form
-/// gradient; for tests and Newton solves, about 30× the cost of the Gauss–Newton tangent).
+/// gradient; for tests and Newton solves, about 20× the cost of beam_evaluate()).
 Mat12 beam_consistent_stiffness(const BeamElementRest& rest, const BeamElementState& state);
 
 /// Energy, gradient and K_GN from one evaluation of the kinematics (the chain's hot path).

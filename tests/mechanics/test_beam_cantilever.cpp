@@ -100,14 +100,16 @@ TEST(BeamCantilever, ElasticaRecoversTheClassicalTipForAlphaOne) {
 }
 
 TEST(BeamCantilever, LargeDeflectionMatchesTheElastica) {
-  // A slender beam (L/r ≈ 67) so that shear and stretch are negligible next to bending.
+  // A slender beam (L/r ≈ 67) so that shear and stretch are small next to bending. What is left
+  // of the miss (~1e-3 L at α = 10) is mostly them: P/EA and P/κGA are ~1e-3 there, and
+  // doubling the elements changes the miss by only ~2e-4 L.
   const double length = 10.0;
-  const int elements = 40;
+  const int elements = 20;
   for (const double alpha : {1.0, 3.0, 10.0}) {
     BeamChain chain = make_chain(test::straight_chain(elements, length / elements));
     const double load = alpha * chain.section().bending_rigidity_pn_um2() / (length * length);
     chain.set_tip_force(Vec3(0, load, 0));
-    const double residual = test::solve_static_clamped(chain, 10);
+    const double residual = test::solve_static_clamped(chain, 4);
     EXPECT_LT(residual, 1e-8 * load);
     const Eigen::Vector2d expected = length * elastica_tip(alpha);
     const Vec3 tip = chain.positions().col(elements);

@@ -194,6 +194,22 @@ TEST(BeamChain, ImpulseSolvesWithTheStepsFactorisationAndTurnsByTheExponentialMa
                                   1e-10 * (MatX(rows) * cols).norm()));
 }
 
+TEST(BeamChain, BuildsFromFilopodiumGeometry) {
+  const test::ChainShape shape = test::arc_chain(9, kSegment, 0.8);
+  FilopodiumGeometry g;
+  g.radius_um = kRadius;
+  g.rest_positions = shape.positions;
+  g.rest_rotations = shape.rotations;
+  const BeamChain chain(g, test::paper_filopodium_material(), kStep, 0.01);
+  const BeamChain direct = paper_chain(shape);
+  EXPECT_EQ(chain.node_count(), 10);
+  EXPECT_EQ(chain.dof_count(), 60);
+  EXPECT_DOUBLE_EQ(chain.section().area_um2, kPi * kRadius * kRadius);
+  for (Eigen::Index i = 0; i < 10; ++i)
+    EXPECT_EQ(chain.node_mass(i).mass_mg, direct.node_mass(i).mass_mg);
+  EXPECT_LT(chain.elastic_forces().norm(), 1e-12 * chain.section().axial_rigidity_pn());
+}
+
 TEST(BeamChain, SetStateRoundTripsAndNonFiniteStatesAreReported) {
   BeamChain chain = paper_chain(test::straight_chain(6, kSegment));
   chain.set_tip_force(Vec3(0, 3, 1));

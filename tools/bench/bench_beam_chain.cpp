@@ -4,16 +4,18 @@
 // block Thomas factorisation and solve), the compliance of the 6 root rows from that
 // factorisation, and the root impulse. All of it is O(n); the benchmark fits t ∝ n^p by least
 // squares on log t against log n and prints p, with each size's time relative to the smallest
-// chain measured in the same run. It asserts nothing.
+// chain measured in the same run. Times are this thread's CPU time (the machine is shared).
+// It asserts nothing.
 //
 //   cmake --build build/<you> --target bench_beam_chain && build/<you>/bin/bench_beam_chain
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
+#include <utility>
 #include <vector>
 
-#include "common/stopwatch.h"
 #include "mechanics/beam_chain.h"
 #include "mechanics/rotation.h"
 
@@ -47,43 +49,51 @@ BeamChain make_chain(int n) {
   return BeamChain(x, q, 0.15, paper_material(), 0.01, 0.01);
 }
 
-struct Timing {
-  double free_motion_s;  ///< per step
-  double step_s;         ///< per step, with root compliance and impulse
-};
-
-Timing time_steps(int n) {
-  BeamChain chain = make_chain(n);
-  chain.set_tip_force(Vec3(0, 0, 1.0));
-  SparseRows rows(6, chain.dof_count());
-  for (int r = 0; r < 6; ++r) rows.insert(r, r) = 1.0;
-  VecX impulse = VecX::Zero(chain.dof_count());
-  const Vec3 root_x = chain.positions().col(0);
-  const Quat root_q = chain.rotations()[0];
-  const auto step = [&](double* free_time) {
-    Stopwatch watch;
-    if (chain.free_motion(0.01) != StepStatus::ok) std::fprintf(stderr, "step failed\n");
-    if (free_time) *free_time += watch.seconds();
-    Vec6 violation;
-    violation << chain.positions().col(0) - root_x,
-        rotation_difference(chain.rotations()[0], root_q);
-    const Mat6 w = 0.01 * chain.compliance(rows);
-    impulse.head<6>() = -w.llt().solve(violation);
-    chain.apply_impulse(impulse);
-  };
-  for (int i = 0; i < 2; ++i) step(nullptr);
-  // Batches of 10⁵ node-steps; the fastest batch stands for the size (the machine is shared).
-  const int per_batch = std::max(3, 100000 / n);
-  Timing best{1e300, 1e300};
-  for (int batch = 0; batch < 4; ++batch) {
-    double free_time = 0.0;
-    Stopwatch watch;
-    for (int i = 0; i < per_batch; ++i) step(&free_time);
-    best.step_s = std::min(best.step_s, watch.seconds() / per_batch);
-    best.free_motion_s = std::min(best.free_motion_s, free_time / per_batch);
-  }
-  return best;
+/// CPU seconds of this thread: the machine is shared, and wall time would count the others.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
+
+/// A clamped chain being stepped: free motion, root compliance, root impulse.
+class SteppedChain {
+ public:
+  explicit SteppedChain(int n)
+      : chain_(make_chain(n)),
+        rows_(6, chain_.dof_count()),
+        impulse_(VecX::Zero(chain_.dof_count())) {
+    chain_.set_tip_force(Vec3(0, 0, 1.0));
+    for (int r = 0; r < 6; ++r) rows_.insert(r, r) = 1.0;
+    root_x_ = chain_.positions().col(0);
+    root_q_ = chain_.rotations()[0];
+  }
+
+  /// Runs `steps` steps; returns (CPU seconds of the free motions, CPU seconds in all).
+  std::pair<double, double> run(int steps) {
+    double free_time = 0.0;
+    const double start = cpu_seconds();
+    for (int i = 0; i < steps; ++i) {
+      const double before = cpu_seconds();
+      if (chain_.free_motion(0.01) != StepStatus::ok) std::fprintf(stderr, "step failed\n");
+      free_time += cpu_seconds() - before;
+      Vec6 violation;
+      violation << chain_.positions().col(0) - root_x_,
+          rotation_difference(chain_.rotations()[0], root_q_);
+      const Mat6 w = 0.01 * chain_.compliance(rows_);
+      impulse_.head<6>() = -w.llt().solve(violation);
+      chain_.apply_impulse(impulse_);
+    }
+    return {free_time, cpu_seconds() - start};
+  }
+
+ private:
+  BeamChain chain_;
+  SparseRows rows_;
+  VecX impulse_;
+  Vec3 root_x_;
+  Quat root_q_;
+};
 
 /// Least-squares slope of log t against log n over sizes[first..].
 double exponent(const std::vector<int>& sizes, const std::vector<double>& t, std::size_t first) {
@@ -100,17 +110,25 @@ double exponent(const std::vector<int>& sizes, const std::vector<double>& t, std
 
 int main() {
   const std::vector<int> sizes = {10, 30, 100, 300, 1000, 3000, 10000};
-  std::vector<double> free_motion, step;
-  std::printf("%8s %14s %14s %16s\n", "nodes", "step / step10", "free / free10", "per node / n=10");
-  for (const int n : sizes) {
-    const Timing t = time_steps(n);
-    free_motion.push_back(t.free_motion_s);
-    step.push_back(t.step_s);
-    std::printf("%8d %14.2f %14.2f %16.3f\n", n, step.back() / step.front(),
-                free_motion.back() / free_motion.front(),
-                (step.back() / n) / (step.front() / sizes.front()));
+  std::vector<SteppedChain> chains;
+  for (const int n : sizes) chains.emplace_back(n);
+  for (SteppedChain& c : chains) c.run(2);  // warm-up
+  // Rounds over all sizes, 10⁵ node-steps per size and round; the fastest round stands for the
+  // size, so a busy spell slows no size alone.
+  std::vector<double> free_motion(sizes.size(), 1e300), step(sizes.size(), 1e300);
+  for (int round = 0; round < 5; ++round) {
+    for (std::size_t k = 0; k < sizes.size(); ++k) {
+      const int steps = std::max(3, 100000 / sizes[k]);
+      const auto [free_time, total] = chains[k].run(steps);
+      free_motion[k] = std::min(free_motion[k], free_time / steps);
+      step[k] = std::min(step[k], total / steps);
+    }
   }
-  std::printf("(for scale: %.2f us per node and step at n = %d)\n",
+  std::printf("%8s %14s %14s %16s\n", "nodes", "step / step10", "free / free10", "per node / n=10");
+  for (std::size_t k = 0; k < sizes.size(); ++k)
+    std::printf("%8d %14.2f %14.2f %16.3f\n", sizes[k], step[k] / step[0],
+                free_motion[k] / free_motion[0], (step[k] / sizes[k]) / (step[0] / sizes[0]));
+  std::printf("(for scale: %.2f us of CPU per node and step at n = %d)\n",
               1e6 * step.back() / sizes.back(), sizes.back());
   std::printf("fitted exponent p of t ∝ n^p (1 = linear):\n");
   std::printf("  full step,   all sizes: %.3f   n >= 100: %.3f\n", exponent(sizes, step, 0),
