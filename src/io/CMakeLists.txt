@@ -1,3 +1,8 @@
 filosim_add_module(io
-  SOURCES atomic_file.cpp
-  PUBLIC_DEPS filosim::common)
+  SOURCES
+    atomic_file.cpp
+    tiff_handle.cpp
+    tiff_reader.cpp
+    tiff_writer.cpp
+  PUBLIC_DEPS filosim::common
+  PRIVATE_DEPS ext::tiff)

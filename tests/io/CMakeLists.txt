@@ -1,0 +1,3 @@
+filosim_add_test_suite(io
+  SOURCES test_tiff.cpp
+  LIBS filosim::io)
