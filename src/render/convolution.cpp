@@ -58,13 +58,18 @@ struct FftConvolver::Plans {
   }
 };
 
-int FftConvolver::fast_size(int n) {
+int FftConvolver::fast_size(int n, bool even) {
   for (int m = std::max(n, 1);; ++m) {
-    int r = m;
-    for (int p : {2, 3, 5, 7}) {
+    if (even && m % 2 != 0) continue;
+    int r = m, sevens = 0;
+    for (int p : {2, 3, 5}) {
       while (r % p == 0) r /= p;
     }
-    if (r == 1) return m;
+    while (r % 7 == 0) {
+      r /= 7;
+      ++sevens;
+    }
+    if (r == 1 && sevens <= 1) return m;
   }
 }
 
@@ -78,7 +83,7 @@ FftConvolver::FftConvolver(const Vec3i& volume_dims, const Volume& kernel, FftPl
   for (int a = 0; a < 3; ++a) {
     // See the header: dims + the kernel's reach on its longer side keeps the borders apart.
     const int reach = std::max(centre[a], kernel.dims()[a] - 1 - centre[a]);
-    padded_dims_[a] = fast_size(volume_dims[a] + reach);
+    padded_dims_[a] = fast_size(volume_dims[a] + reach, a == 0);
   }
   const std::size_t px = static_cast<std::size_t>(padded_dims_.x());
   const std::size_t rows = static_cast<std::size_t>(padded_dims_.y()) * padded_dims_.z();
@@ -103,7 +108,9 @@ FftConvolver::FftConvolver(const Vec3i& volume_dims, const Volume& kernel, FftPl
   }
   if (!plans_->forward || !plans_->backward) throw std::runtime_error("FFTW planning failed");
 
-  // The kernel placed circularly with its centre at index 0, then transformed once.
+  // The kernel placed circularly with its centre at index 0, then transformed once. (Taps that
+  // share a circular index when the kernel is longer than the box never both reach the volume;
+  // summing them is the circular convolution's own rule.)
   float* buf = plans_->buffer.get();
   std::fill(buf, buf + plans_->row_floats * rows, 0.0f);
   for (int k = 0; k < kernel.nz(); ++k) {
@@ -114,7 +121,7 @@ FftConvolver::FftConvolver(const Vec3i& volume_dims, const Volume& kernel, FftPl
           static_cast<std::size_t>((j - centre.y() + padded_dims_.y()) % padded_dims_.y());
       float* row = buf + (z * padded_dims_.y() + y) * plans_->row_floats;
       for (int i = 0; i < kernel.nx(); ++i) {
-        row[(i - centre.x() + padded_dims_.x()) % padded_dims_.x()] = kernel(i, j, k);
+        row[(i - centre.x() + padded_dims_.x()) % padded_dims_.x()] += kernel(i, j, k);
       }
     }
   }

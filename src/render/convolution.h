@@ -44,8 +44,10 @@ class FftConvolver {
   /// Seconds spent making the two plans.
   double planning_seconds() const { return planning_seconds_; }
 
-  /// The smallest n' >= n whose prime factors are 2, 3, 5 and 7 (FFTW's fast sizes).
-  static int fast_size(int n);
+  /// The smallest n' >= n (even if asked) whose prime factors are 2, 3, 5 and at most one 7:
+  /// sizes FFTW transforms fast (measured here: 7³ = 343 or 2·7³ = 686 cost up to 1.5× more per
+  /// voxel than nearby 2ᵃ3ᵇ5ᶜ sizes, and an odd x, the r2c axis, more still).
+  static int fast_size(int n, bool even = false);
   /// FFTW jobs every plan is made for (independent of the thread count, see above).
   static constexpr int kFftJobs = 16;
 

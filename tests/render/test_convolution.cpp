@@ -55,9 +55,12 @@ double max_abs(const Volume& v) {
 TEST(FftConvolver, FastSizes) {
   EXPECT_EQ(FftConvolver::fast_size(1), 1);
   EXPECT_EQ(FftConvolver::fast_size(11), 12);
-  EXPECT_EQ(FftConvolver::fast_size(97), 98);
-  EXPECT_EQ(FftConvolver::fast_size(679), 686);
+  EXPECT_EQ(FftConvolver::fast_size(97), 100);   // not 98 = 2 · 7²
+  EXPECT_EQ(FftConvolver::fast_size(679), 700);  // not 686 = 2 · 7³
   EXPECT_EQ(FftConvolver::fast_size(557), 560);
+  EXPECT_EQ(FftConvolver::fast_size(341), 350);  // not 343 = 7³
+  EXPECT_EQ(FftConvolver::fast_size(341, true), 350);
+  EXPECT_EQ(FftConvolver::fast_size(25, true), 28);
 }
 
 TEST(FftConvolver, EqualsDirectConvolution) {

@@ -8,3 +8,7 @@ function(filosim_add_benchmark name)
   set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
   add_dependencies(benchmarks ${name})
 endfunction()
+
+# Optics (issue 9): FFT convolution against a plain FFT of the same size, FFTW_ESTIMATE against
+# FFTW_MEASURE, and the whole optics time per frame of the paper's two-cell frame.
+filosim_add_benchmark(bench_optics SOURCES bench_optics.cpp LIBS filosim::render ext::fftw ext::tbb)

@@ -1,0 +1,209 @@
+// Optics benchmark (issue 9). Prints times and, for each, its ratio to a plain FFT measured in
+// the same run:
+//   1. one convolution (load, forward, multiply, inverse, store) of 336×288×144 and 672×560×144
+//      floats against a plain forward + inverse r2c/c2r FFT of the same dims;
+//   2. FFTW_ESTIMATE against FFTW_MEASURE: planning and execution (--no-measure skips it);
+//   3. the whole optics per frame of the paper's two-cell frame (336×275×18 output voxels,
+//      oversampling 2×2×8, phantom 672×550×144, every optics effect on).
+// Usage: bench_optics [--threads N] [--repeats R] [--no-measure]
+#include <fftw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include "common/random.h"
+#include "common/stopwatch.h"
+#include "render/convolution.h"
+#include "render/microscope.h"
+#include "render/psf.h"
+
+namespace {
+
+using filosim::FftConvolver;
+using filosim::FftPlanning;
+using filosim::Vec3;
+using filosim::Vec3i;
+using filosim::Volume;
+
+template <class F>
+double best_of(int repeats, F&& f) {
+  double best = 1e300;
+  for (int r = 0; r < repeats; ++r) {
+    filosim::Stopwatch clock;
+    f();
+    best = std::min(best, clock.seconds());
+  }
+  return best;
+}
+
+// A plain out-of-place r2c + c2r pair on `dims`, with the same FFTW set-up as FftConvolver
+// (FFTW_ESTIMATE, the same job count, oneTBB running the jobs once a convolver has installed
+// the callback): the floor under any FFT convolution of that size.
+double plain_fft_seconds(const Vec3i& dims, int repeats) {
+  const std::size_t n = static_cast<std::size_t>(dims.prod());
+  const std::size_t nc = static_cast<std::size_t>(dims.x() / 2 + 1) * dims.y() * dims.z();
+  float* real = fftwf_alloc_real(n);
+  fftwf_complex* spectrum = fftwf_alloc_complex(nc);
+  fftwf_plan_with_nthreads(FftConvolver::kFftJobs);
+  fftwf_plan forward =
+      fftwf_plan_dft_r2c_3d(dims.z(), dims.y(), dims.x(), real, spectrum, FFTW_ESTIMATE);
+  fftwf_plan backward =
+      fftwf_plan_dft_c2r_3d(dims.z(), dims.y(), dims.x(), spectrum, real, FFTW_ESTIMATE);
+  std::fill(real, real + n, 1.0f);
+  const double t = best_of(repeats, [&] {
+    fftwf_execute(forward);
+    fftwf_execute(backward);
+  });
+  fftwf_destroy_plan(forward);
+  fftwf_destroy_plan(backward);
+  fftwf_free(real);
+  fftwf_free(spectrum);
+  return t;
+}
+
+Volume confocal_psf() {
+  filosim::PsfSpec spec;  // the scene defaults: Gaussian, confocal, NA 1.2, water
+  filosim::PsfSampling sampling;
+  sampling.voxel_size_um = Vec3(0.063, 0.063, 0.125);
+  return filosim::make_psf(spec, sampling);
+}
+
+Volume random_volume(const Vec3i& dims) {
+  Volume v(dims);
+  filosim::RandomStream rng = filosim::RandomStream(1).child("bench");
+  for (float& x : v.values()) x = static_cast<float>(rng.uniform());
+  return v;
+}
+
+void convolution_against_plain_fft(const Volume& psf, int repeats) {
+  std::printf("\n1. One convolution against a plain FFT of the volume's dims (PSF %d×%d×%d)\n",
+              psf.nx(), psf.ny(), psf.nz());
+  for (const Vec3i& dims : {Vec3i(336, 288, 144), Vec3i(672, 560, 144)}) {
+    FftConvolver convolver(dims, psf);
+    Volume v = random_volume(dims);
+    const double conv = best_of(repeats, [&] { convolver.convolve(v); });
+    const double plain = plain_fft_seconds(dims, repeats);
+    const double plain_padded = plain_fft_seconds(convolver.padded_dims(), repeats);
+    std::printf(
+        "   %d×%d×%d (padded %d×%d×%d): convolution %.3f s, plain FFT %.3f s, ratio %.2f"
+        " (plain FFT of the padded box %.3f s, ratio %.2f)\n",
+        dims.x(), dims.y(), dims.z(), convolver.padded_dims().x(), convolver.padded_dims().y(),
+        convolver.padded_dims().z(), conv, plain, conv / plain, plain_padded, conv / plain_padded);
+  }
+}
+
+void estimate_against_measure(const Volume& psf, int repeats) {
+  const Vec3i dims(672, 560, 144);
+  std::printf("\n2. FFTW_ESTIMATE against FFTW_MEASURE, %d×%d×%d\n", dims.x(), dims.y(), dims.z());
+  double plan[2], run[2];
+  for (int m = 0; m < 2; ++m) {
+    filosim::Stopwatch clock;
+    FftConvolver convolver(dims, psf, m == 0 ? FftPlanning::estimate : FftPlanning::measure);
+    const double setup = clock.seconds();
+    plan[m] = convolver.planning_seconds();
+    Volume v = random_volume(dims);
+    run[m] = best_of(repeats, [&] { convolver.convolve(v); });
+    std::printf(
+        "   %-8s planning %.3f s (set-up with the PSF transform %.3f s), convolution %.3f s\n",
+        m == 0 ? "ESTIMATE" : "MEASURE", plan[m], setup, run[m]);
+  }
+  std::printf(
+      "   ESTIMATE/MEASURE: execution %.2f, planning %.4f; MEASURE's planning pays for "
+      "itself after %.0f convolutions\n",
+      run[0] / run[1], plan[0] / plan[1],
+      run[0] > run[1] ? (plan[1] - plan[0]) / (run[0] - run[1]) : INFINITY);
+}
+
+// Two ellipsoidal cells like the paper's two-cell scene, 0.5 particles per phantom voxel on
+// average inside (1000 per µm³), textured.
+void fill_two_cells(Volume& phantom) {
+  const Vec3 centres[] = {{13, 17, 9}, {30, 18, 9}};
+  const Vec3 radii[] = {{7, 5.5, 4}, {6.5, 6, 4}};
+  for (int k = 0; k < phantom.nz(); ++k) {
+    for (int j = 0; j < phantom.ny(); ++j) {
+      float* row = phantom.row(j, k);
+      for (int i = 0; i < phantom.nx(); ++i) {
+        const Vec3 p = phantom.voxel_center_um(i, j, k);
+        float value = 0.0f;
+        for (int c = 0; c < 2; ++c) {
+          if ((p - centres[c]).cwiseQuotient(radii[c]).squaredNorm() < 1.0) {
+            value =
+                static_cast<float>(0.5 * (1.0 + 0.5 * std::sin(3 * p.x()) * std::cos(2 * p.y())));
+          }
+        }
+        row[i] = value;
+      }
+    }
+  }
+}
+
+void optics_per_frame(int repeats) {
+  filosim::Scene scene;
+  scene.info.seed = 1;
+  scene.microscope.has_voxel_size = true;
+  scene.microscope.voxel_size_um = Vec3(0.126, 0.126, 1.0);
+  scene.microscope.size = Vec3i(336, 275, 18);
+  scene.microscope.oversampling = Vec3i(2, 2, 8);
+  scene.effects.optics = {true, true, true, true, true, true};
+  std::printf("\n3. Optics per frame, paper two-cell frame 336×275×18, oversampling 2×2×8\n");
+  filosim::Stopwatch clock;
+  filosim::Microscope microscope(scene);
+  const double setup = clock.seconds();
+  const Vec3i dims = microscope.phantom_dims();
+  Volume textured = microscope.make_phantom();
+  fill_two_cells(textured);
+  double per_frame = 1e300;
+  for (int f = 0; f < repeats; ++f) {
+    Volume phantom = textured;
+    filosim::Stopwatch frame_clock;
+    const filosim::VolumeU16 grey = microscope.image(phantom, static_cast<std::uint64_t>(f));
+    per_frame = std::min(per_frame, frame_clock.seconds());
+  }
+  const double plain = plain_fft_seconds(dims, repeats);
+  std::printf(
+      "   phantom %d×%d×%d, FFT box %d×%d×%d, PSF %d×%d×%d; set-up (PSF, plans, PSF "
+      "transform) %.3f s\n",
+      dims.x(), dims.y(), dims.z(), microscope.convolver()->padded_dims().x(),
+      microscope.convolver()->padded_dims().y(), microscope.convolver()->padded_dims().z(),
+      microscope.psf()->nx(), microscope.psf()->ny(), microscope.psf()->nz(), setup);
+  std::printf(
+      "   whole optics per frame (best of %d) %.3f s; plain FFT of the phantom %.3f s; "
+      "ratio %.2f\n",
+      repeats, per_frame, plain, per_frame / plain);
+  for (const auto& [name, t] : microscope.stage_timings()) {
+    const double mean = t.seconds / static_cast<double>(t.calls);
+    std::printf("   %-26s mean %.3f s over %ld calls, ratio to the plain FFT %.2f\n", name.c_str(),
+                mean, t.calls, mean / plain);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int threads = tbb::info::default_concurrency();
+  int repeats = 3;
+  bool measure = true;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--threads" && a + 1 < argc) threads = std::stoi(argv[++a]);
+    if (arg == "--repeats" && a + 1 < argc) repeats = std::max(1, std::stoi(argv[++a]));
+    if (arg == "--no-measure") measure = false;
+  }
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                            static_cast<std::size_t>(threads));
+  std::printf("bench_optics: %d threads, best of %d; ratios are to a plain FFT measured here\n",
+              threads, repeats);
+  const Volume psf = confocal_psf();
+  convolution_against_plain_fft(psf, repeats);
+  if (measure) estimate_against_measure(psf, repeats);
+  optics_per_frame(repeats);
+  return 0;
+}
