@@ -61,8 +61,11 @@ struct FftConvolver::Plans {
 int FftConvolver::fast_size(int n, bool even) {
   for (int m = std::max(n, 1);; ++m) {
     if (even && m % 2 != 0) continue;
-    int r = m, sevens = 0;
-    for (int p : {2, 3, 5}) {
+    int odd = m;
+    while (odd % 2 == 0) odd /= 2;
+    if (odd > kMaxOddPart) continue;
+    int r = odd, sevens = 0;
+    for (int p : {3, 5}) {
       while (r % p == 0) r /= p;
     }
     while (r % 7 == 0) {

@@ -44,10 +44,13 @@ class FftConvolver {
   /// Seconds spent making the two plans.
   double planning_seconds() const { return planning_seconds_; }
 
-  /// The smallest n' >= n (even if asked) whose prime factors are 2, 3, 5 and at most one 7:
-  /// sizes FFTW transforms fast (measured here: 7³ = 343 or 2·7³ = 686 cost up to 1.5× more per
-  /// voxel than nearby 2ᵃ3ᵇ5ᶜ sizes, and an odd x, the r2c axis, more still).
+  /// The smallest n' >= n (even if asked) of the form 2ᵃ·o with o = 3ᵇ5ᶜ7ᵈ <= kMaxOddPart and
+  /// d <= 1: the sizes FFTW transforms fast. Measured here (CPU time per voxel of an r2c + c2r
+  /// pair): boxes with 567 = 3⁴·7, 147 = 3·7², 686 = 2·7³ or 700 = 2²·5²·7 along an axis cost
+  /// 1.2–1.8× more per voxel than with 576, 160 or 720, more than the extra voxels; an odd x (the
+  /// r2c axis) more still.
   static int fast_size(int n, bool even = false);
+  static constexpr int kMaxOddPart = 75;
   /// FFTW jobs every plan is made for (independent of the thread count, see above).
   static constexpr int kFftJobs = 16;
 

@@ -56,11 +56,14 @@ TEST(FftConvolver, FastSizes) {
   EXPECT_EQ(FftConvolver::fast_size(1), 1);
   EXPECT_EQ(FftConvolver::fast_size(11), 12);
   EXPECT_EQ(FftConvolver::fast_size(97), 100);   // not 98 = 2 · 7²
-  EXPECT_EQ(FftConvolver::fast_size(679), 700);  // not 686 = 2 · 7³
-  EXPECT_EQ(FftConvolver::fast_size(557), 560);
-  EXPECT_EQ(FftConvolver::fast_size(341), 350);  // not 343 = 7³
-  EXPECT_EQ(FftConvolver::fast_size(341, true), 350);
+  EXPECT_EQ(FftConvolver::fast_size(557), 560);  // 2⁴ · 35
+  EXPECT_EQ(FftConvolver::fast_size(565), 576);  // not 567 = 3⁴ · 7
+  EXPECT_EQ(FftConvolver::fast_size(679), 720);  // not 686 = 2 · 7³ nor 700 = 2² · 175
+  EXPECT_EQ(FftConvolver::fast_size(149), 150);  // 2 · 75
+  EXPECT_EQ(FftConvolver::fast_size(341), 360);  // not 343 = 7³ nor 350 = 2 · 175
   EXPECT_EQ(FftConvolver::fast_size(25, true), 28);
+  EXPECT_EQ(FftConvolver::fast_size(75), 75);
+  EXPECT_EQ(FftConvolver::fast_size(75, true), 80);
 }
 
 TEST(FftConvolver, EqualsDirectConvolution) {

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,21 +34,43 @@ using filosim::Vec3;
 using filosim::Vec3i;
 using filosim::Volume;
 
+// Wall time, and the process's CPU time (all threads): on a machine shared with other jobs the
+// CPU time moves much less than the wall time, so both are printed.
+struct Timing {
+  double wall = 1e300;
+  double cpu = 1e300;
+};
+
+double cpu_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 template <class F>
-double best_of(int repeats, F&& f) {
-  double best = 1e300;
+Timing best_of(int repeats, F&& f) {
+  Timing best;
   for (int r = 0; r < repeats; ++r) {
+    const double cpu0 = cpu_seconds();
     filosim::Stopwatch clock;
     f();
-    best = std::min(best, clock.seconds());
+    best.wall = std::min(best.wall, clock.seconds());
+    best.cpu = std::min(best.cpu, cpu_seconds() - cpu0);
   }
   return best;
+}
+
+std::string ratio(const Timing& a, const Timing& b) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%.3f s (cpu %.3f s), ratio %.2f (cpu %.2f)", a.wall, a.cpu,
+                a.wall / b.wall, a.cpu / b.cpu);
+  return text;
 }
 
 // A plain out-of-place r2c + c2r pair on `dims`, with the same FFTW set-up as FftConvolver
 // (FFTW_ESTIMATE, the same job count, oneTBB running the jobs once a convolver has installed
 // the callback): the floor under any FFT convolution of that size.
-double plain_fft_seconds(const Vec3i& dims, int repeats) {
+Timing plain_fft(const Vec3i& dims, int repeats) {
   const std::size_t n = static_cast<std::size_t>(dims.prod());
   const std::size_t nc = static_cast<std::size_t>(dims.x() / 2 + 1) * dims.y() * dims.z();
   float* real = fftwf_alloc_real(n);
@@ -58,7 +81,7 @@ double plain_fft_seconds(const Vec3i& dims, int repeats) {
   fftwf_plan backward =
       fftwf_plan_dft_c2r_3d(dims.z(), dims.y(), dims.x(), spectrum, real, FFTW_ESTIMATE);
   std::fill(real, real + n, 1.0f);
-  const double t = best_of(repeats, [&] {
+  const Timing t = best_of(repeats, [&] {
     fftwf_execute(forward);
     fftwf_execute(backward);
   });
@@ -89,21 +112,24 @@ void convolution_against_plain_fft(const Volume& psf, int repeats) {
   for (const Vec3i& dims : {Vec3i(336, 288, 144), Vec3i(672, 560, 144)}) {
     FftConvolver convolver(dims, psf);
     Volume v = random_volume(dims);
-    const double conv = best_of(repeats, [&] { convolver.convolve(v); });
-    const double plain = plain_fft_seconds(dims, repeats);
-    const double plain_padded = plain_fft_seconds(convolver.padded_dims(), repeats);
-    std::printf(
-        "   %d×%d×%d (padded %d×%d×%d): convolution %.3f s, plain FFT %.3f s, ratio %.2f"
-        " (plain FFT of the padded box %.3f s, ratio %.2f)\n",
-        dims.x(), dims.y(), dims.z(), convolver.padded_dims().x(), convolver.padded_dims().y(),
-        convolver.padded_dims().z(), conv, plain, conv / plain, plain_padded, conv / plain_padded);
+    const Timing conv = best_of(repeats, [&] { convolver.convolve(v); });
+    const Timing plain = plain_fft(dims, repeats);
+    const Timing plain_padded = plain_fft(convolver.padded_dims(), repeats);
+    const Vec3i& p = convolver.padded_dims();
+    std::printf("   %d×%d×%d, FFT box %d×%d×%d\n", dims.x(), dims.y(), dims.z(), p.x(), p.y(),
+                p.z());
+    std::printf("     plain FFT of the volume's dims   %.3f s (cpu %.3f s)\n", plain.wall,
+                plain.cpu);
+    std::printf("     plain FFT of the FFT box         %s\n", ratio(plain_padded, plain).c_str());
+    std::printf("     convolution                      %s\n", ratio(conv, plain).c_str());
   }
 }
 
 void estimate_against_measure(const Volume& psf, int repeats) {
   const Vec3i dims(672, 560, 144);
   std::printf("\n2. FFTW_ESTIMATE against FFTW_MEASURE, %d×%d×%d\n", dims.x(), dims.y(), dims.z());
-  double plan[2], run[2];
+  double plan[2];
+  Timing run[2];
   for (int m = 0; m < 2; ++m) {
     filosim::Stopwatch clock;
     FftConvolver convolver(dims, psf, m == 0 ? FftPlanning::estimate : FftPlanning::measure);
@@ -112,14 +138,16 @@ void estimate_against_measure(const Volume& psf, int repeats) {
     Volume v = random_volume(dims);
     run[m] = best_of(repeats, [&] { convolver.convolve(v); });
     std::printf(
-        "   %-8s planning %.3f s (set-up with the PSF transform %.3f s), convolution %.3f s\n",
-        m == 0 ? "ESTIMATE" : "MEASURE", plan[m], setup, run[m]);
+        "   %-8s planning %.3f s (set-up with the PSF transform %.3f s), convolution %.3f s "
+        "(cpu %.3f s)\n",
+        m == 0 ? "ESTIMATE" : "MEASURE", plan[m], setup, run[m].wall, run[m].cpu);
   }
-  std::printf(
-      "   ESTIMATE/MEASURE: execution %.2f, planning %.4f; MEASURE's planning pays for "
-      "itself after %.0f convolutions\n",
-      run[0] / run[1], plan[0] / plan[1],
-      run[0] > run[1] ? (plan[1] - plan[0]) / (run[0] - run[1]) : INFINITY);
+  std::printf("   ESTIMATE/MEASURE: execution %.2f (cpu %.2f), planning %.5f\n",
+              run[0].wall / run[1].wall, run[0].cpu / run[1].cpu, plan[0] / plan[1]);
+  if (run[0].wall > run[1].wall) {
+    std::printf("   MEASURE's planning pays for itself after %.0f convolutions\n",
+                (plan[1] - plan[0]) / (run[0].wall - run[1].wall));
+  }
 }
 
 // Two ellipsoidal cells like the paper's two-cell scene, 0.5 particles per phantom voxel on
@@ -160,28 +188,26 @@ void optics_per_frame(int repeats) {
   const Vec3i dims = microscope.phantom_dims();
   Volume textured = microscope.make_phantom();
   fill_two_cells(textured);
-  double per_frame = 1e300;
+  Timing per_frame;
   for (int f = 0; f < repeats; ++f) {
-    Volume phantom = textured;
-    filosim::Stopwatch frame_clock;
-    const filosim::VolumeU16 grey = microscope.image(phantom, static_cast<std::uint64_t>(f));
-    per_frame = std::min(per_frame, frame_clock.seconds());
+    Volume phantom = textured;  // the stages work in place; the copy is not timed
+    const Timing t = best_of(1, [&] { microscope.image(phantom, static_cast<std::uint64_t>(f)); });
+    per_frame.wall = std::min(per_frame.wall, t.wall);
+    per_frame.cpu = std::min(per_frame.cpu, t.cpu);
   }
-  const double plain = plain_fft_seconds(dims, repeats);
+  const Timing plain = plain_fft(dims, repeats);
+  const Vec3i& p = microscope.convolver()->padded_dims();
   std::printf(
       "   phantom %d×%d×%d, FFT box %d×%d×%d, PSF %d×%d×%d; set-up (PSF, plans, PSF "
       "transform) %.3f s\n",
-      dims.x(), dims.y(), dims.z(), microscope.convolver()->padded_dims().x(),
-      microscope.convolver()->padded_dims().y(), microscope.convolver()->padded_dims().z(),
-      microscope.psf()->nx(), microscope.psf()->ny(), microscope.psf()->nz(), setup);
-  std::printf(
-      "   whole optics per frame (best of %d) %.3f s; plain FFT of the phantom %.3f s; "
-      "ratio %.2f\n",
-      repeats, per_frame, plain, per_frame / plain);
+      dims.x(), dims.y(), dims.z(), p.x(), p.y(), p.z(), microscope.psf()->nx(),
+      microscope.psf()->ny(), microscope.psf()->nz(), setup);
+  std::printf("   plain FFT of the phantom's dims   %.3f s (cpu %.3f s)\n", plain.wall, plain.cpu);
+  std::printf("   whole optics per frame            %s\n", ratio(per_frame, plain).c_str());
   for (const auto& [name, t] : microscope.stage_timings()) {
     const double mean = t.seconds / static_cast<double>(t.calls);
-    std::printf("   %-26s mean %.3f s over %ld calls, ratio to the plain FFT %.2f\n", name.c_str(),
-                mean, t.calls, mean / plain);
+    std::printf("   %-26s mean wall %.3f s over %ld calls, ratio %.2f\n", name.c_str(), mean,
+                t.calls, mean / plain.wall);
   }
 }
 
