@@ -45,12 +45,12 @@ class FftConvolver {
   double planning_seconds() const { return planning_seconds_; }
 
   /// The smallest n' >= n (even if asked) of the form 2ᵃ·o with o = 3ᵇ5ᶜ7ᵈ <= kMaxOddPart and
-  /// d <= 1: the sizes FFTW transforms fast. Measured here (CPU time per voxel of an r2c + c2r
-  /// pair): boxes with 567 = 3⁴·7, 147 = 3·7², 686 = 2·7³ or 700 = 2²·5²·7 along an axis cost
-  /// 1.2–1.8× more per voxel than with 576, 160 or 720, more than the extra voxels; an odd x (the
-  /// r2c axis) more still.
+  /// d <= 1: the sizes FFTW transforms fast. Measured here (single-thread CPU time of an r2c +
+  /// c2r pair, 672×560×144 = 0.0084 s per million voxels): a 150 = 2·75 axis costs 0.0104,
+  /// 160 = 2⁵·5 0.0088, 567 = 3⁴·7 or 700 = 2²·175 up to 0.0155 — more than their extra voxels
+  /// save; an odd x (the r2c axis) more still.
   static int fast_size(int n, bool even = false);
-  static constexpr int kMaxOddPart = 75;
+  static constexpr int kMaxOddPart = 45;
   /// FFTW jobs every plan is made for (independent of the thread count, see above).
   static constexpr int kFftJobs = 16;
 

@@ -59,11 +59,11 @@ TEST(FftConvolver, FastSizes) {
   EXPECT_EQ(FftConvolver::fast_size(557), 560);  // 2⁴ · 35
   EXPECT_EQ(FftConvolver::fast_size(565), 576);  // not 567 = 3⁴ · 7
   EXPECT_EQ(FftConvolver::fast_size(679), 720);  // not 686 = 2 · 7³ nor 700 = 2² · 175
-  EXPECT_EQ(FftConvolver::fast_size(149), 150);  // 2 · 75
+  EXPECT_EQ(FftConvolver::fast_size(149), 160);  // not 150 = 2 · 75
   EXPECT_EQ(FftConvolver::fast_size(341), 360);  // not 343 = 7³ nor 350 = 2 · 175
   EXPECT_EQ(FftConvolver::fast_size(25, true), 28);
-  EXPECT_EQ(FftConvolver::fast_size(75), 75);
-  EXPECT_EQ(FftConvolver::fast_size(75, true), 80);
+  EXPECT_EQ(FftConvolver::fast_size(45), 45);
+  EXPECT_EQ(FftConvolver::fast_size(45, true), 48);
 }
 
 TEST(FftConvolver, EqualsDirectConvolution) {
