@@ -36,6 +36,14 @@ void init_fftw_threads() {
   });
 }
 
+// f(first, last) over [0, n) in chunks, in parallel; elementwise work, so the result does not
+// depend on how the range is split.
+template <class F>
+void parallel_chunks(std::size_t n, F&& f) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, std::size_t{1} << 16),
+                    [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
+}
+
 struct FftwFree {
   void operator()(void* p) const { fftwf_free(p); }
 };
@@ -115,7 +123,10 @@ FftConvolver::FftConvolver(const Vec3i& volume_dims, const Volume& kernel, FftPl
   // share a circular index when the kernel is longer than the box never both reach the volume;
   // summing them is the circular convolution's own rule.)
   float* buf = plans_->buffer.get();
-  std::fill(buf, buf + plans_->row_floats * rows, 0.0f);
+  // In parallel: the first touch of fresh pages is what costs here (page faults run at a few
+  // hundred MB/s on this machine), and each frame reuses these buffers.
+  parallel_chunks(plans_->row_floats * rows,
+                  [&](std::size_t a, std::size_t b) { std::fill(buf + a, buf + b, 0.0f); });
   for (int k = 0; k < kernel.nz(); ++k) {
     const std::size_t z =
         static_cast<std::size_t>((k - centre.z() + padded_dims_.z()) % padded_dims_.z());
@@ -131,9 +142,9 @@ FftConvolver::FftConvolver(const Vec3i& volume_dims, const Volume& kernel, FftPl
   fftwf_execute(plans_->forward);
   const double scale = 1.0 / (static_cast<double>(px) * static_cast<double>(rows));
   float* out = reinterpret_cast<float*>(plans_->kernel_spectrum.get());
-  for (std::size_t n = 0; n < 2 * plans_->complex_count; ++n) {
-    out[n] = static_cast<float>(buf[n] * scale);
-  }
+  parallel_chunks(2 * plans_->complex_count, [&](std::size_t a, std::size_t b) {
+    for (std::size_t n = a; n < b; ++n) out[n] = static_cast<float>(buf[n] * scale);
+  });
 }
 
 FftConvolver::~FftConvolver() = default;
@@ -178,15 +189,14 @@ void FftConvolver::convolve(Volume& volume) {
   // several times slower, and a spectrum of finite values needs none of that.
   float* s = plans_->buffer.get();
   const float* k = reinterpret_cast<const float*>(plans_->kernel_spectrum.get());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, plans_->complex_count, 1 << 16),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t n = r.begin(); n != r.end(); ++n) {
-                        const float a = s[2 * n], b = s[2 * n + 1];
-                        const float c = k[2 * n], d = k[2 * n + 1];
-                        s[2 * n] = a * c - b * d;
-                        s[2 * n + 1] = a * d + b * c;
-                      }
-                    });
+  parallel_chunks(plans_->complex_count, [&](std::size_t first, std::size_t last) {
+    for (std::size_t n = first; n != last; ++n) {
+      const float a = s[2 * n], b = s[2 * n + 1];
+      const float c = k[2 * n], d = k[2 * n + 1];
+      s[2 * n] = a * c - b * d;
+      s[2 * n + 1] = a * d + b * c;
+    }
+  });
   fftwf_execute(plans_->backward);
   store_volume(volume);
 }

@@ -88,14 +88,12 @@ Volume Microscope::signal(Volume& phantom) {
   return integrated_;
 }
 
-VolumeU16 Microscope::image(Volume& phantom, std::uint64_t frame) {
+void Microscope::image(Volume& phantom, std::uint64_t frame, VolumeU16& grey) {
   blur_and_illuminate(phantom);
-  VolumeU16 grey;
   timed(camera_time_, [&] {
     integrate(phantom);
     camera_.expose(integrated_, frame, grey);
   });
-  return grey;
 }
 
 std::vector<std::pair<std::string, StageTiming>> Microscope::stage_timings() const {

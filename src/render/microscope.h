@@ -47,7 +47,13 @@ class Microscope {
 
   /// Frame `frame` of `phantom` (on the phantom grid). The phantom is used as scratch: on
   /// return it holds the blurred, illuminated signal, so write it out before if needed.
-  VolumeU16 image(Volume& phantom, std::uint64_t frame);
+  VolumeU16 image(Volume& phantom, std::uint64_t frame) {
+    VolumeU16 grey;
+    image(phantom, frame, grey);
+    return grey;
+  }
+  /// The same into `grey`, whose storage is reused when it has the frame's size.
+  void image(Volume& phantom, std::uint64_t frame, VolumeU16& grey);
 
   /// The signal before the camera: blurred, illuminated, integrated over the output voxels
   /// (particles per output voxel); `phantom` is scratch as above.

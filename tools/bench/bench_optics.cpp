@@ -189,9 +189,11 @@ void optics_per_frame(int repeats) {
   Volume textured = microscope.make_phantom();
   fill_two_cells(textured);
   Timing per_frame;
+  filosim::VolumeU16 grey;
   for (int f = 0; f < repeats; ++f) {
     Volume phantom = textured;  // the stages work in place; the copy is not timed
-    const Timing t = best_of(1, [&] { microscope.image(phantom, static_cast<std::uint64_t>(f)); });
+    const Timing t =
+        best_of(1, [&] { microscope.image(phantom, static_cast<std::uint64_t>(f), grey); });
     per_frame.wall = std::min(per_frame.wall, t.wall);
     per_frame.cpu = std::min(per_frame.cpu, t.cpu);
   }
