@@ -1,4 +1,12 @@
 filosim_add_module(io
-  SOURCES atomic_file.cpp ctc_tracks.cpp png.cpp preview.cpp sha256.cpp
+  SOURCES
+    atomic_file.cpp
+    ctc_tracks.cpp
+    png.cpp
+    preview.cpp
+    sha256.cpp
+    tiff_handle.cpp
+    tiff_reader.cpp
+    tiff_writer.cpp
   PUBLIC_DEPS filosim::common
-  PRIVATE_DEPS ext::openssl ext::png)
+  PRIVATE_DEPS ext::openssl ext::png ext::tiff)

@@ -3,8 +3,20 @@ target_include_directories(filosim_render_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE
 target_link_libraries(filosim_render_fixtures PUBLIC filosim::geometry PRIVATE filosim_warnings)
 
 filosim_add_test_suite(render
-  SOURCES test_body_particles.cpp test_filopodium_particles.cpp test_phantom.cpp test_tet_locator.cpp
-  LIBS filosim::render filosim_render_fixtures ext::tbb)
+  SOURCES
+    test_body_particles.cpp
+    test_camera.cpp
+    test_convolution.cpp
+    test_filopodium_particles.cpp
+    test_illumination.cpp
+    test_microscope.cpp
+    test_phantom.cpp
+    test_psf.cpp
+    test_psf_file.cpp
+    test_snr.cpp
+    test_tet_locator.cpp
+    test_voxel_integration.cpp
+  LIBS filosim::render filosim::io filosim_render_fixtures ext::tbb)
 
 filosim_add_test_suite(render_heavy
   SOURCES test_paper_scale.cpp

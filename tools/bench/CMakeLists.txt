@@ -10,3 +10,6 @@ function(filosim_add_benchmark name)
 endfunction()
 
 filosim_add_benchmark(bench_beam_chain SOURCES bench_beam_chain.cpp LIBS filosim::mechanics)
+# Optics (issue 9): FFT convolution against a plain FFT of the same size, FFTW_ESTIMATE against
+# FFTW_MEASURE, and the whole optics time per frame of the paper's two-cell frame.
+filosim_add_benchmark(bench_optics SOURCES bench_optics.cpp LIBS filosim::render ext::fftw ext::tbb)
