@@ -25,6 +25,10 @@ std::int64_t VoxelGridGeometry::voxel_of(double x, double y, double z) const {
   return linear_index(i, j, k);
 }
 
+Volume volume_on(const VoxelGridGeometry& grid) {
+  return Volume(grid.size, grid.voxel_size_um, grid.origin_um);
+}
+
 VoxelGridGeometry phantom_grid_geometry(const SceneInfo& info, const MicroscopeSpec& microscope) {
   const SourceLocation where{"", 0, 0, "microscope.voxel_size"};
   if (!microscope.has_voxel_size || !(microscope.voxel_size_um.minCoeff() > 0.0)) {

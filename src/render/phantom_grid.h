@@ -1,15 +1,13 @@
 #pragma once
-// The phantom's voxel grid: the output grid refined by microscope.oversampling per axis, and a
-// dense float32 volume on it (paper Sect. 2.4: a voxel's value is the number of fluorescent
-// particles it holds).
-//
-// A minimal volume type of the texture's own: the microscope stages bring their volume type
-// concurrently; the two are to be unified when both have landed.
+// The phantom's voxel grid: the output grid refined by microscope.oversampling per axis (paper
+// Sect. 2.4: a phantom voxel's value is the number of fluorescent particles it holds). The
+// phantom itself is a Volume (render/volume.h) on this grid.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "common/types.h"
+#include "render/volume.h"
 #include "scene/scene.h"
 
 namespace filosim {
@@ -36,16 +34,7 @@ struct VoxelGridGeometry {
 /// size · oversampling voxels. Throws InputError if the microscope has no voxel size.
 VoxelGridGeometry phantom_grid_geometry(const SceneInfo& info, const MicroscopeSpec& microscope);
 
-/// A dense float32 volume on a grid, values in linear_index order.
-struct PhantomGrid {
-  VoxelGridGeometry grid;
-  std::vector<float> values;  ///< grid.voxel_count() entries
-
-  explicit PhantomGrid(const VoxelGridGeometry& g)
-      : grid(g), values(static_cast<std::size_t>(g.voxel_count()), 0.0f) {}
-  float at(int i, int j, int k) const {
-    return values[static_cast<std::size_t>(grid.linear_index(i, j, k))];
-  }
-};
+/// A zero float32 volume on the grid (values in linear_index order).
+Volume volume_on(const VoxelGridGeometry& grid);
 
 }  // namespace filosim

@@ -4,7 +4,7 @@
 
 namespace filosim {
 
-const PhantomGrid& PhantomRenderer::render(const Frame& frame) {
+const Volume& PhantomRenderer::render(const Frame& frame) {
   Stopwatch clock;
   texture_->positions(frame, positions_);
   timing_.positions_s = clock.seconds();

@@ -22,11 +22,12 @@ class PhantomRenderer {
       : texture_(&texture), splatter_(grid) {}
 
   /// The phantom of `frame`: float32 particle counts per voxel. Valid until the next call.
-  const PhantomGrid& render(const Frame& frame);
+  const Volume& render(const Frame& frame);
 
   const PhantomFrameTiming& last_timing() const { return timing_; }
   const ParticlePositions& positions() const { return positions_; }  ///< of the last frame
-  const PhantomGrid& phantom() const { return splatter_.phantom(); }
+  const Volume& phantom() const { return splatter_.phantom(); }
+  const VoxelGridGeometry& grid() const { return splatter_.grid(); }
 
  private:
   const Texture* texture_;

@@ -15,12 +15,13 @@ constexpr std::size_t kGrain = 8192;
 }  // namespace
 
 PhantomSplatter::PhantomSplatter(const VoxelGridGeometry& grid)
-    : phantom_(grid),
+    : grid_(grid),
+      phantom_(volume_on(grid)),
       filled_start_(static_cast<std::size_t>(grid.size.z()) + 1, 0),
       last_filled_start_(filled_start_) {}
 
 std::int64_t PhantomSplatter::splat(const ParticlePositions& positions) {
-  const VoxelGridGeometry& grid = phantom_.grid;
+  const VoxelGridGeometry& grid = grid_;
   voxel_.resize(positions.size());
   const std::int64_t outside = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, positions.size(), kGrain), std::int64_t{0},
@@ -46,7 +47,7 @@ std::int64_t PhantomSplatter::splat(const ParticlePositions& positions) {
     if (v >= 0) filled_[cursor[v / slab]++] = v;
   }
 
-  float* values = phantom_.values.data();
+  float* values = phantom_.data();
   tbb::parallel_for(std::size_t{0}, filled_start_.size() - 1, [&](std::size_t k) {
     for (std::int64_t i = last_filled_start_[k]; i < last_filled_start_[k + 1]; ++i) {
       values[last_filled_[i]] = 0.0f;

@@ -19,10 +19,12 @@ class PhantomSplatter {
   /// the result does not depend on the thread count.
   std::int64_t splat(const ParticlePositions& positions);
 
-  const PhantomGrid& phantom() const { return phantom_; }
+  const Volume& phantom() const { return phantom_; }
+  const VoxelGridGeometry& grid() const { return grid_; }
 
  private:
-  PhantomGrid phantom_;
+  VoxelGridGeometry grid_;
+  Volume phantom_;
   std::vector<std::int64_t> voxel_;  ///< per particle, its voxel this frame (−1 outside)
   /// The occupied voxels of a frame, bucketed by z slab: those of slab k are
   /// filled_[filled_start_[k] … filled_start_[k+1]). Kept for the last frame, because the

@@ -77,11 +77,11 @@ Timing time_frames(const Texture& texture, const Geometry& g, const VoxelGridGeo
   renderer.render(rest_frame(g));  // first touch of the grid's pages
   std::vector<double> positions, splatting;
   for (int i = 1; i <= frames; ++i) {
-    const PhantomGrid& phantom = renderer.render(moving_frame(g, i));
+    const Volume& phantom = renderer.render(moving_frame(g, i));
     positions.push_back(renderer.last_timing().positions_s);
     splatting.push_back(renderer.last_timing().splatting_s);
     double total = 0;
-    for (const float v : phantom.values) total += v;
+    for (const float v : phantom.values()) total += v;
     EXPECT_EQ(total + static_cast<double>(renderer.last_timing().particles_outside),
               static_cast<double>(texture.particle_count()));
   }
@@ -89,11 +89,11 @@ Timing time_frames(const Texture& texture, const Geometry& g, const VoxelGridGeo
   std::tie(t.positions_ms, t.positions_min_ms) = median_and_min(positions);
   std::tie(t.splatting_ms, t.splatting_min_ms) = median_and_min(splatting);
   // The baseline: clearing the whole phantom each frame instead of the voxels last filled.
-  PhantomGrid scratch(grid);
+  Volume scratch = volume_on(grid);
   std::vector<double> clear;
   for (int i = 0; i < frames; ++i) {
     const Stopwatch clock;
-    std::fill(scratch.values.begin(), scratch.values.end(), float(i));
+    std::fill(scratch.values().begin(), scratch.values().end(), float(i));
     clear.push_back(clock.seconds());
   }
   t.clear_ms = median_and_min(clear).first;

@@ -37,9 +37,13 @@ VoxelGridGeometry paper_grid(const Vec3i& size) {
   return grid;
 }
 
-double sum(const PhantomGrid& p) {
+std::vector<float> values_of(const Volume& v) {
+  return std::vector<float>(v.values().begin(), v.values().end());
+}
+
+double sum(const Volume& p) {
   double s = 0;
-  for (const float v : p.values) s += v;
+  for (const float v : p.values()) s += v;
   return s;
 }
 
@@ -70,19 +74,19 @@ TEST(Phantom, VoxelsCountParticlesAndTheCountNeverChanges) {
   const std::int64_t n = texture.particle_count();
   ASSERT_GT(n, 10000);
   for (const double amount : {0.0, 0.1, 0.3, 0.05}) {
-    const PhantomGrid& phantom = renderer.render(deformed_frame(g, amount));
+    const Volume& phantom = renderer.render(deformed_frame(g, amount));
     EXPECT_EQ(texture.particle_count(), n);
     EXPECT_EQ(renderer.positions().size(), static_cast<std::size_t>(n));
     EXPECT_EQ(renderer.last_timing().particles_outside, 0);
     EXPECT_EQ(sum(phantom), static_cast<double>(n)) << "deformation " << amount;
     // Every voxel holds the number of particles in it: recount one particle's voxel.
     const ParticlePositions& p = renderer.positions();
-    const std::int64_t v = phantom.grid.voxel_of(p.x[0], p.y[0], p.z[0]);
+    const std::int64_t v = renderer.grid().voxel_of(p.x[0], p.y[0], p.z[0]);
     ASSERT_GE(v, 0);
     int in_voxel = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
-      in_voxel += phantom.grid.voxel_of(p.x[i], p.y[i], p.z[i]) == v;
-    EXPECT_EQ(phantom.values[v], static_cast<float>(in_voxel));
+      in_voxel += renderer.grid().voxel_of(p.x[i], p.y[i], p.z[i]) == v;
+    EXPECT_EQ(phantom[static_cast<std::size_t>(v)], static_cast<float>(in_voxel));
   }
 }
 
@@ -91,7 +95,7 @@ TEST(Phantom, ParticlesOutsideTheGridAreCountedNotSplatted) {
   const Texture texture(g, TextureSpec{}, 1);
   PhantomRenderer renderer(texture, paper_grid(Vec3i(160, 130, 64)));
   // Half the cell out through the grid's x = 0 face.
-  const PhantomGrid& phantom =
+  const Volume& phantom =
       renderer.render(test::rigidly_moved_frame(g, Mat3::Identity(), Vec3(-3.5, 0, 0)));
   const std::int64_t outside = renderer.last_timing().particles_outside;
   EXPECT_GT(outside, 0);
@@ -107,10 +111,10 @@ TEST(Phantom, RigidTranslationShiftsThePhantomExactly) {
   const Texture texture(g, TextureSpec{}, 2);
   const VoxelGridGeometry grid = paper_grid(Vec3i(160, 130, 64));
   PhantomRenderer renderer(texture, grid);
-  const std::vector<float> at_rest = renderer.render(rest_frame(g)).values;
+  const std::vector<float> at_rest = values_of(renderer.render(rest_frame(g)));
   const Vec3i shift(13, -7, 5);
   const Vec3 translation = shift.cast<double>().cwiseProduct(grid.voxel_size_um);
-  const PhantomGrid& moved =
+  const Volume& moved =
       renderer.render(test::rigidly_moved_frame(g, Mat3::Identity(), translation));
   ASSERT_EQ(renderer.last_timing().particles_outside, 0);
   std::int64_t mismatches = 0;
@@ -121,12 +125,12 @@ TEST(Phantom, RigidTranslationShiftsThePhantomExactly) {
         const bool inside = (from.array() >= 0).all() && (from.array() < grid.size.array()).all();
         const float expected =
             inside ? at_rest[grid.linear_index(from.x(), from.y(), from.z())] : 0.0f;
-        mismatches += moved.at(i, j, k) != expected;
+        mismatches += moved(i, j, k) != expected;
       }
   EXPECT_EQ(mismatches, 0);
   EXPECT_EQ(sum(moved), static_cast<double>(texture.particle_count()));
   // Rendering the rest frame again clears exactly what the moved frame filled.
-  EXPECT_EQ(renderer.render(rest_frame(g)).values, at_rest);
+  EXPECT_EQ(values_of(renderer.render(rest_frame(g))), at_rest);
 }
 
 // A quarter turn about the z axis through the grid's centre maps voxel (i, j, k) to
@@ -137,18 +141,18 @@ TEST(Phantom, QuarterTurnRotatesThePhantom) {
   VoxelGridGeometry grid = paper_grid(Vec3i(200, 200, 48));
   grid.origin_um = Vec3(-6.3, -6.3, 0);  // centred on the z axis
   PhantomRenderer renderer(texture, grid);
-  const std::vector<float> at_rest = renderer.render(rest_frame(g)).values;
+  const std::vector<float> at_rest = values_of(renderer.render(rest_frame(g)));
   ASSERT_EQ(renderer.last_timing().particles_outside, 0);
   Mat3 quarter;
   quarter << 0, -1, 0, 1, 0, 0, 0, 0, 1;
-  const PhantomGrid& turned = renderer.render(test::rigidly_moved_frame(g, quarter, Vec3::Zero()));
+  const Volume& turned = renderer.render(test::rigidly_moved_frame(g, quarter, Vec3::Zero()));
   ASSERT_EQ(renderer.last_timing().particles_outside, 0);
   std::int64_t mismatches = 0;
   const int n = grid.size.x();
   for (int k = 0; k < grid.size.z(); ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
-        mismatches += turned.at(n - 1 - j, i, k) != at_rest[grid.linear_index(i, j, k)];
+        mismatches += turned(n - 1 - j, i, k) != at_rest[grid.linear_index(i, j, k)];
       }
   EXPECT_EQ(mismatches, 0);
 }
@@ -166,7 +170,7 @@ TEST(Phantom, IdenticalForOneAndTwoThreads) {
     const Texture texture(g, TextureSpec{}, 4);
     PhantomRenderer renderer(texture, paper_grid(Vec3i(160, 130, 64)));
     renderer.render(rest_frame(g));
-    const std::vector<float> phantom = renderer.render(deformed_frame(g, 0.2)).values;
+    const std::vector<float> phantom = values_of(renderer.render(deformed_frame(g, 0.2)));
     EXPECT_GT(texture.particle_count(), 25000);
     EXPECT_EQ(renderer.last_timing().particles_outside, 0);
     return std::make_pair(phantom, renderer.positions());
