@@ -1,3 +1,16 @@
 filosim_add_module(mechanics
   SOURCES component.cpp
-  PUBLIC_DEPS filosim::common filosim::geometry)
+          # cell bodies: corotational tetrahedra, CHOLMOD
+          material.cpp
+          sparse_cholesky.cpp
+          sparse_cholesky_blas.cpp
+          tet_block_pattern.cpp
+          tet_body.cpp
+          tet_core.cpp
+          tet_element.cpp
+          tet_mass.cpp
+          tet_rotation.cpp
+          tet_system_matrix.cpp
+  PUBLIC_DEPS filosim::common filosim::geometry filosim::scene
+  # ext::openblas after ext::cholmod: it must serve CHOLMOD's BLAS calls (extern/openblas.cmake).
+  PRIVATE_DEPS ext::cholmod ext::openblas ext::tbb ${CMAKE_DL_LIBS})

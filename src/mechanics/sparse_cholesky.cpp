@@ -1,0 +1,165 @@
+#include "mechanics/sparse_cholesky.h"
+
+#include <cholmod.h>
+
+#include <cassert>
+#include <cmath>
+#include <sstream>
+
+#include "common/error.h"
+#include "mechanics/sparse_cholesky_blas.h"
+
+namespace filosim {
+
+const char* to_string(CholeskyStatus s) {
+  switch (s) {
+    case CholeskyStatus::ok: return "ok";
+    case CholeskyStatus::not_positive_definite: return "matrix not positive definite";
+    case CholeskyStatus::not_finite: return "NaN or Inf in the matrix";
+    case CholeskyStatus::not_factorized: return "not factorised";
+  }
+  return "?";
+}
+
+struct SparseCholesky::Cholmod {
+  cholmod_common common{};
+  cholmod_factor* factor = nullptr;
+  // Workspace reused by cholmod_solve2 across calls.
+  cholmod_dense* solution = nullptr;
+  cholmod_dense* work_y = nullptr;
+  cholmod_dense* work_e = nullptr;
+
+  Cholmod() {
+    use_single_threaded_blas();
+    cholmod_start(&common);
+    common.supernodal = CHOLMOD_SUPERNODAL;
+    common.quick_return_if_not_posdef = 1;
+    common.print = 0;  // failures become statuses and exceptions, not stderr output
+  }
+  ~Cholmod() {
+    cholmod_free_dense(&solution, &common);
+    cholmod_free_dense(&work_y, &common);
+    cholmod_free_dense(&work_e, &common);
+    cholmod_free_factor(&factor, &common);
+    cholmod_finish(&common);
+  }
+  Cholmod(const Cholmod&) = delete;
+  Cholmod& operator=(const Cholmod&) = delete;
+
+  void throw_on_error(const char* what) const {
+    if (common.status >= CHOLMOD_OK) return;
+    std::ostringstream msg;
+    msg << "CHOLMOD " << what << " failed with status " << common.status;
+    throw NumericalError(msg.str());
+  }
+};
+
+namespace {
+
+// A read-only CHOLMOD view of an Eigen upper triangle (CHOLMOD's API is not const-correct).
+cholmod_sparse view(const SparseUpper& upper) {
+  cholmod_sparse a{};
+  a.nrow = static_cast<size_t>(upper.rows());
+  a.ncol = static_cast<size_t>(upper.cols());
+  a.nzmax = static_cast<size_t>(upper.nonZeros());
+  a.p = const_cast<int*>(upper.outerIndexPtr());
+  a.i = const_cast<int*>(upper.innerIndexPtr());
+  a.x = const_cast<double*>(upper.valuePtr());
+  a.stype = 1;  // symmetric, upper triangle stored
+  a.itype = CHOLMOD_INT;
+  a.xtype = CHOLMOD_REAL;
+  a.dtype = CHOLMOD_DOUBLE;
+  a.sorted = 1;
+  a.packed = 1;
+  return a;
+}
+
+}  // namespace
+
+SparseCholesky::SparseCholesky() : cholmod_(std::make_unique<Cholmod>()) {}
+SparseCholesky::~SparseCholesky() = default;
+SparseCholesky::SparseCholesky(SparseCholesky&&) noexcept = default;
+SparseCholesky& SparseCholesky::operator=(SparseCholesky&&) noexcept = default;
+
+void SparseCholesky::analyze(const SparseUpper& upper) {
+  if (upper.rows() != upper.cols() || !upper.isCompressed()) {
+    throw NumericalError("SparseCholesky::analyze needs a square, compressed matrix");
+  }
+  cholmod_free_factor(&cholmod_->factor, &cholmod_->common);
+  cholmod_sparse a = view(upper);
+  cholmod_->factor = cholmod_analyze(&a, &cholmod_->common);
+  cholmod_->throw_on_error("analysis");
+  if (cholmod_->factor == nullptr) throw NumericalError("CHOLMOD analysis returned no factor");
+  size_ = upper.rows();
+  nonzeros_ = upper.nonZeros();
+  status_ = CholeskyStatus::not_factorized;
+}
+
+CholeskyStatus SparseCholesky::factorize(const SparseUpper& upper) {
+  assert(cholmod_->factor != nullptr && upper.rows() == size_ && upper.nonZeros() == nonzeros_);
+  const double* values = upper.valuePtr();
+  for (Eigen::Index k = 0; k < upper.nonZeros(); ++k) {
+    if (!std::isfinite(values[k])) return status_ = CholeskyStatus::not_finite;
+  }
+  cholmod_sparse a = view(upper);
+  cholmod_factorize(&a, cholmod_->factor, &cholmod_->common);
+  if (cholmod_->common.status == CHOLMOD_NOT_POSDEF) {
+    return status_ = CholeskyStatus::not_positive_definite;
+  }
+  cholmod_->throw_on_error("factorisation");
+  return status_ = CholeskyStatus::ok;
+}
+
+Eigen::Index SparseCholesky::failed_column() const {
+  return cholmod_->factor == nullptr ? size_ : static_cast<Eigen::Index>(cholmod_->factor->minor);
+}
+
+void SparseCholesky::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const {
+  assert(status_ == CholeskyStatus::ok && rhs.rows() == size_ && out.rows() == size_ &&
+         out.cols() == rhs.cols());
+  if (rhs.cols() == 0) return;
+  cholmod_dense b{};
+  b.nrow = static_cast<size_t>(rhs.rows());
+  b.ncol = static_cast<size_t>(rhs.cols());
+  b.d = static_cast<size_t>(rhs.outerStride());
+  b.nzmax = b.d * b.ncol;
+  b.x = const_cast<double*>(rhs.data());
+  b.xtype = CHOLMOD_REAL;
+  b.dtype = CHOLMOD_DOUBLE;
+  Cholmod& c = *cholmod_;
+  cholmod_solve2(CHOLMOD_A, c.factor, &b, nullptr, &c.solution, nullptr, &c.work_y, &c.work_e,
+                 &c.common);
+  c.throw_on_error("solve");
+  const Eigen::Map<const MatX, 0, Eigen::OuterStride<>> x(
+      static_cast<const double*>(c.solution->x), rhs.rows(), rhs.cols(),
+      Eigen::OuterStride<>(static_cast<Eigen::Index>(c.solution->d)));
+  out = x;
+}
+
+VecX SparseCholesky::solve(const VecX& rhs) const {
+  MatX out(rhs.size(), 1);
+  solve(rhs, out);
+  return out.col(0);
+}
+
+std::string SparseCholesky::ordering() const {
+  if (cholmod_->factor == nullptr) return "none";
+  switch (cholmod_->factor->ordering) {
+    case CHOLMOD_NATURAL: return "natural";
+    case CHOLMOD_GIVEN: return "given";
+    case CHOLMOD_AMD: return "amd";
+    case CHOLMOD_METIS: return "metis";
+    case CHOLMOD_NESDIS: return "nesdis";
+    case CHOLMOD_COLAMD: return "colamd";
+    case CHOLMOD_POSTORDERED: return "postordered";
+  }
+  return "?";
+}
+
+bool SparseCholesky::is_supernodal() const {
+  return cholmod_->factor != nullptr && cholmod_->factor->is_super;
+}
+
+double SparseCholesky::factor_nonzeros() const { return cholmod_->common.lnz; }
+
+}  // namespace filosim

@@ -1,0 +1,68 @@
+#pragma once
+// Sparse Cholesky factorisation of a symmetric positive definite matrix through CHOLMOD
+// (supernodal, BLAS = single-threaded OpenBLAS, see sparse_cholesky_blas.h). The pattern is
+// analysed once (fill-reducing ordering, supernodes); each step only refactorises the values
+// (ARCHITECTURE.md, "Speed by design"). The paper used Pardiso for the same job (Sect. 2.3).
+#include <Eigen/SparseCore>
+#include <memory>
+#include <string>
+
+#include "common/types.h"
+
+namespace filosim {
+
+/// The upper triangle (diagonal included) of a symmetric matrix, compressed column storage,
+/// row indices sorted within each column (Eigen's makeCompressed() order).
+using SparseUpper = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+enum class CholeskyStatus {
+  ok,
+  not_positive_definite,  ///< a pivot was <= 0; failed_column() names it
+  not_finite,             ///< NaN or Inf among the matrix values
+  not_factorized,         ///< factorize() was not called since analyze()
+};
+
+const char* to_string(CholeskyStatus s);
+
+class SparseCholesky {
+ public:
+  SparseCholesky();
+  ~SparseCholesky();
+  SparseCholesky(SparseCholesky&&) noexcept;
+  SparseCholesky& operator=(SparseCholesky&&) noexcept;
+  SparseCholesky(const SparseCholesky&) = delete;
+  SparseCholesky& operator=(const SparseCholesky&) = delete;
+
+  /// Symbolic analysis of the pattern of `upper` (square). Throws NumericalError if CHOLMOD
+  /// fails (out of memory, bad input). Values are not read.
+  void analyze(const SparseUpper& upper);
+
+  /// Numeric factorisation of a matrix with the analysed pattern (same nonzero count and
+  /// structure; checked in debug builds).
+  CholeskyStatus factorize(const SparseUpper& upper);
+
+  CholeskyStatus status() const { return status_; }
+  /// The column (in the permuted order) where factorisation stopped; size() when it did not.
+  Eigen::Index failed_column() const;
+  Eigen::Index size() const { return size_; }
+
+  /// out = A⁻¹ rhs for an size() × k block (k >= 1). Needs status() == ok. Not safe to call
+  /// concurrently on the same object (CHOLMOD reuses workspace); distinct objects are.
+  void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const;
+  VecX solve(const VecX& rhs) const;
+
+  /// What the analysis chose: "amd", "metis", "nesdis", ... and whether it is supernodal.
+  std::string ordering() const;
+  bool is_supernodal() const;
+  /// Nonzeros of L (the analysed pattern, amalgamation zeros included).
+  double factor_nonzeros() const;
+
+ private:
+  struct Cholmod;
+  std::unique_ptr<Cholmod> cholmod_;
+  Eigen::Index size_ = 0;
+  Eigen::Index nonzeros_ = 0;
+  CholeskyStatus status_ = CholeskyStatus::not_factorized;
+};
+
+}  // namespace filosim

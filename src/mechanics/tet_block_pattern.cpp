@@ -1,0 +1,106 @@
+#include "mechanics/tet_block_pattern.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cassert>
+#include <tuple>
+
+namespace filosim {
+
+namespace {
+
+struct Entry {
+  int row, col, contribution;
+  bool operator<(const Entry& o) const {
+    return std::tie(row, col, contribution) < std::tie(o.row, o.col, o.contribution);
+  }
+};
+
+}  // namespace
+
+TetBlockPattern::TetBlockPattern(const Mat4Xi& tets, Eigen::Index node_count) {
+  std::vector<Entry> entries;
+  entries.reserve(static_cast<size_t>(tets.cols()) * 16);
+  for (Eigen::Index e = 0; e < tets.cols(); ++e) {
+    for (int a = 0; a < 4; ++a) {
+      for (int b = 0; b < 4; ++b) {
+        assert(tets(a, e) >= 0 && tets(a, e) < node_count);
+        entries.push_back({tets(a, e), tets(b, e), static_cast<int>(16 * e + 4 * a + b)});
+      }
+    }
+  }
+  std::sort(entries.begin(), entries.end());
+  row_begin_.assign(static_cast<size_t>(node_count) + 1, 0);
+  diagonal_.assign(static_cast<size_t>(node_count), -1);
+  contributions_.reserve(entries.size());
+  for (size_t k = 0; k < entries.size(); ++k) {
+    const Entry& en = entries[k];
+    if (k == 0 || en.row != entries[k - 1].row || en.col != entries[k - 1].col) {
+      if (en.row == en.col)
+        diagonal_[static_cast<size_t>(en.row)] = static_cast<int>(column_.size());
+      column_.push_back(en.col);
+      contribution_begin_.push_back(static_cast<int>(contributions_.size()));
+      ++row_begin_[static_cast<size_t>(en.row) + 1];
+    }
+    contributions_.push_back(en.contribution);
+  }
+  contribution_begin_.push_back(static_cast<int>(contributions_.size()));
+  for (size_t i = 0; i + 1 < row_begin_.size(); ++i) row_begin_[i + 1] += row_begin_[i];
+}
+
+void TetBlockPattern::assemble(const std::vector<TetRestData>& rest,
+                               const std::vector<Mat34>& rotated_gradients,
+                               const LameParameters& lame, std::vector<Mat3>& blocks) const {
+  blocks.resize(column_.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, column_.size()),
+                    [&](const tbb::blocked_range<size_t>& range) {
+                      for (size_t k = range.begin(); k != range.end(); ++k) {
+                        Mat3 sum = Mat3::Zero();
+                        for (int c = contribution_begin_[k]; c < contribution_begin_[k + 1]; ++c) {
+                          const int code = contributions_[static_cast<size_t>(c)];
+                          const auto e = static_cast<size_t>(code / 16);
+                          sum += tet_stiffness_block(rotated_gradients[e], rest[e].volume_um3, lame,
+                                                     (code / 4) % 4, code % 4);
+                        }
+                        blocks[k] = sum;
+                      }
+                    });
+}
+
+void TetBlockPattern::multiply(const std::vector<Mat3>& blocks, const VecX& v, VecX& y) const {
+  assert(v.size() == 3 * node_count() && blocks.size() == column_.size());
+  y.resize(v.size());
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, node_count()),
+                    [&](const tbb::blocked_range<Eigen::Index>& range) {
+                      for (Eigen::Index i = range.begin(); i != range.end(); ++i) {
+                        Vec3 sum = Vec3::Zero();
+                        for (int k = row_begin(i); k < row_begin(i + 1); ++k) {
+                          sum += blocks[static_cast<size_t>(k)] * v.segment<3>(3 * column(k));
+                        }
+                        y.segment<3>(3 * i) = sum;
+                      }
+                    });
+}
+
+Eigen::SparseMatrix<double> TetBlockPattern::to_sparse(const std::vector<Mat3>& blocks) const {
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(9 * blocks.size());
+  for (Eigen::Index i = 0; i < node_count(); ++i) {
+    for (int k = row_begin(i); k < row_begin(i + 1); ++k) {
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) {
+          triplets.emplace_back(static_cast<int>(3 * i + r), 3 * column(k) + c,
+                                blocks[static_cast<size_t>(k)](r, c));
+        }
+      }
+    }
+  }
+  const auto n = static_cast<int>(3 * node_count());
+  Eigen::SparseMatrix<double> k(n, n);
+  k.setFromTriplets(triplets.begin(), triplets.end());
+  return k;
+}
+
+}  // namespace filosim

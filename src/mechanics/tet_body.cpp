@@ -1,0 +1,326 @@
+#include "mechanics/tet_body.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cassert>
+#include <sstream>
+
+#include "common/error.h"
+#include "mechanics/tet_core.h"
+#include "mechanics/tet_mass.h"
+
+namespace filosim {
+
+namespace {
+
+std::vector<TetRestData> rest_data(const TetMesh& mesh) {
+  std::vector<TetRestData> rest;
+  rest.reserve(static_cast<size_t>(mesh.tet_count()));
+  for (Eigen::Index e = 0; e < mesh.tet_count(); ++e) {
+    Mat34 x;
+    for (int a = 0; a < 4; ++a) {
+      const Eigen::Index i = mesh.tets(a, e);
+      if (i < 0 || i >= mesh.node_count()) {
+        std::ostringstream msg;
+        msg << "tetrahedron " << e << " refers to node " << i << " of " << mesh.node_count();
+        throw NumericalError(msg.str());
+      }
+      x.col(a) = mesh.rest_positions.col(i);
+    }
+    try {
+      rest.push_back(tet_rest_data(x));
+    } catch (const NumericalError& error) {
+      std::ostringstream msg;
+      msg << "tetrahedron " << e << ": " << error.what();
+      throw NumericalError(msg.str());
+    }
+  }
+  return rest;
+}
+
+std::vector<Eigen::Index> free_indices(Eigen::Index node_count,
+                                       const std::vector<Eigen::Index>& core_nodes) {
+  std::vector<Eigen::Index> index(static_cast<size_t>(node_count), 0);
+  for (const Eigen::Index i : core_nodes) {
+    if (i < 0 || i >= node_count || index[static_cast<size_t>(i)] < 0) {
+      std::ostringstream msg;
+      msg << "core node " << i << " is out of range or repeated (" << node_count << " nodes)";
+      throw NumericalError(msg.str());
+    }
+    index[static_cast<size_t>(i)] = -1;
+  }
+  Eigen::Index next = 0;
+  for (Eigen::Index& f : index) f = f < 0 ? -1 : next++;
+  return index;
+}
+
+Eigen::Map<const VecX> flat(const Mat3X& m) { return {m.data(), m.size()}; }
+
+bool all_finite(const VecX& v) { return v.allFinite(); }
+
+}  // namespace
+
+TetBody::TetBody(TetMesh mesh, const Material& material, const TetBodySettings& settings)
+    : mesh_(std::move(mesh)),
+      lame_(lame_parameters(material.young_pa, material.poisson)),
+      rayleigh_mass_per_s_(material.rayleigh_mass_per_s),
+      rayleigh_stiffness_s_(material.rayleigh_stiffness_s),
+      rest_(rest_data(mesh_)),
+      pattern_(mesh_.tets, mesh_.node_count()),
+      core_nodes_(settings.core_nodes),
+      free_index_(free_indices(mesh_.node_count(), core_nodes_)),
+      system_(pattern_, free_index_) {
+  for (Eigen::Index i = 0; i < mesh_.node_count(); ++i) {
+    if (pattern_.diagonal(i) < 0) {
+      std::ostringstream msg;
+      msg << "node " << i << " belongs to no tetrahedron";
+      throw NumericalError(msg.str());
+    }
+  }
+  free_node_count_ = mesh_.node_count() - static_cast<Eigen::Index>(core_nodes_.size());
+
+  std::vector<std::pair<Eigen::Index, int>> incidence;
+  for (Eigen::Index e = 0; e < mesh_.tet_count(); ++e) {
+    for (int a = 0; a < 4; ++a)
+      incidence.emplace_back(mesh_.tets(a, e), static_cast<int>(4 * e + a));
+  }
+  std::sort(incidence.begin(), incidence.end());
+  incidence_begin_.assign(static_cast<size_t>(mesh_.node_count()) + 1, 0);
+  for (const auto& [node, code] : incidence) {
+    ++incidence_begin_[static_cast<size_t>(node) + 1];
+    incidences_.push_back(code);
+  }
+  for (size_t i = 0; i + 1 < incidence_begin_.size(); ++i) {
+    incidence_begin_[i + 1] += incidence_begin_[i];
+  }
+
+  positions_ = mesh_.rest_positions;
+  velocities_ = Mat3X::Zero(3, mesh_.node_count());
+  external_forces_ = Mat3X::Zero(3, mesh_.node_count());
+  rest_centroid_ = tet_mesh_centroid(mesh_);
+  set_core_target(rest_centroid_);
+  core_reaction_impulses_ = VecX::Zero(3 * static_cast<Eigen::Index>(core_nodes_.size()));
+
+  // The floor needs the rest stiffness diagonal; A's pattern is analysed once here.
+  evaluate_elements(positions_, state_);
+  pattern_.assemble(rest_, state_.rotated_gradients, lame_, blocks_);
+  VecX stiffness_diagonal(mesh_.node_count());
+  for (Eigen::Index i = 0; i < mesh_.node_count(); ++i) {
+    stiffness_diagonal[i] =
+        blocks_[static_cast<size_t>(pattern_.diagonal(i))].diagonal().maxCoeff();
+  }
+  masses_ = tet_lumped_masses(mesh_.tets, rest_, mesh_.node_count(), material.density_mg_per_um3);
+  raised_count_ =
+      apply_mass_floor(masses_, stiffness_diagonal, settings.min_mass_ratio, settings.time_step_s);
+  cholesky_.analyze(system_.matrix());
+}
+
+void TetBody::evaluate_elements(const Mat3X& x, ElementState& state) const {
+  state.polar.resize(rest_.size());
+  state.rotated_gradients.resize(rest_.size());
+  state.forces.resize(rest_.size());
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, rest_.size()), [&](const tbb::blocked_range<size_t>& range) {
+        for (size_t e = range.begin(); e != range.end(); ++e) {
+          const PolarRotation polar =
+              polar_rotation(tet_deformation_gradient(rest_[e], element_positions(x, e)));
+          state.polar[e] = polar;
+          state.rotated_gradients[e] = polar.rotation * rest_[e].shape_gradients;
+          state.forces[e] = tet_force(rest_[e], lame_, polar);
+        }
+      });
+}
+
+Mat34 TetBody::element_positions(const Mat3X& x, size_t e) const {
+  Mat34 xe;
+  for (int a = 0; a < 4; ++a) xe.col(a) = x.col(mesh_.tets(a, static_cast<Eigen::Index>(e)));
+  return xe;
+}
+
+VecX TetBody::gather_forces(const ElementState& state) const {
+  // Gathered per node in tetrahedron order, so the sum does not depend on the thread count.
+  VecX forces(3 * mesh_.node_count());
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, mesh_.node_count()),
+                    [&](const tbb::blocked_range<Eigen::Index>& range) {
+                      for (Eigen::Index i = range.begin(); i != range.end(); ++i) {
+                        Vec3 sum = Vec3::Zero();
+                        for (int k = incidence_begin_[static_cast<size_t>(i)];
+                             k < incidence_begin_[static_cast<size_t>(i) + 1]; ++k) {
+                          const int code = incidences_[static_cast<size_t>(k)];
+                          sum += state.forces[static_cast<size_t>(code / 4)].col(code % 4);
+                        }
+                        forces.segment<3>(3 * i) = sum;
+                      }
+                    });
+  return forces;
+}
+
+VecX TetBody::mass_times(const VecX& v) const {
+  VecX out(v.size());
+  for (Eigen::Index i = 0; i < mesh_.node_count(); ++i)
+    out.segment<3>(3 * i) = masses_[i] * v.segment<3>(3 * i);
+  return out;
+}
+
+StepStatus TetBody::free_motion(double h) {
+  assert(h > 0.0);
+  evaluate_elements(positions_, state_);
+  pattern_.assemble(rest_, state_.rotated_gradients, lame_, blocks_);
+  const double alpha = 1.0 + h * rayleigh_mass_per_s_;
+  const double beta = h * rayleigh_stiffness_s_ + h * h;
+  system_.fill(blocks_, masses_, alpha, beta);
+  const CholeskyStatus factor_status = cholesky_.factorize(system_.matrix());
+  if (factor_status == CholeskyStatus::not_finite) return StepStatus::not_finite;
+  if (factor_status != CholeskyStatus::ok) return StepStatus::not_positive_definite;
+
+  // b = h (f_ext + f_el − D v − h K v), D v + h K v = r_M M v + (r_K + h) K v.
+  const VecX v = flat(velocities_);
+  VecX kv;
+  pattern_.multiply(blocks_, v, kv);
+  VecX b = h * (flat(external_forces_) + gather_forces(state_) -
+                rayleigh_mass_per_s_ * mass_times(v) - (rayleigh_stiffness_s_ + h) * kv);
+
+  // The core's velocity change is prescribed; its columns of A move to the right-hand side.
+  VecX dv = VecX::Zero(v.size());
+  for (size_t c = 0; c < core_nodes_.size(); ++c) {
+    const Eigen::Index i = core_nodes_[c];
+    dv.segment<3>(3 * i) =
+        (core_targets_.col(static_cast<Eigen::Index>(c)) - positions_.col(i)) / h -
+        v.segment<3>(3 * i);
+  }
+  VecX a_dv;
+  pattern_.multiply(blocks_, dv, a_dv);
+  a_dv = beta * a_dv + alpha * mass_times(dv);
+  VecX b_free(dof_count());
+  for (Eigen::Index i = 0; i < node_count(); ++i) {
+    const Eigen::Index d = dof_index(i);
+    if (d >= 0) b_free.segment<3>(d) = b.segment<3>(3 * i) - a_dv.segment<3>(3 * i);
+  }
+  if (!all_finite(b_free)) return StepStatus::not_finite;
+  const VecX dv_free = cholesky_.solve(b_free);
+  if (!all_finite(dv_free)) return StepStatus::not_finite;
+
+  for (Eigen::Index i = 0; i < node_count(); ++i) {
+    const Eigen::Index d = dof_index(i);
+    if (d >= 0) dv.segment<3>(3 * i) = dv_free.segment<3>(d);
+  }
+  // Reactions: what the core rows of A Δv = b lack, A Δv − b over the core nodes.
+  pattern_.multiply(blocks_, dv, a_dv);
+  a_dv = beta * a_dv + alpha * mass_times(dv) - b;
+  for (size_t c = 0; c < core_nodes_.size(); ++c) {
+    core_reaction_impulses_.segment<3>(3 * static_cast<Eigen::Index>(c)) =
+        a_dv.segment<3>(3 * core_nodes_[c]);
+  }
+
+  velocities_ += Eigen::Map<const Mat3X>(dv.data(), 3, node_count());
+  positions_ += h * velocities_;
+  for (size_t c = 0; c < core_nodes_.size(); ++c) {
+    positions_.col(core_nodes_[c]) = core_targets_.col(static_cast<Eigen::Index>(c));
+  }
+  last_step_s_ = h;
+  last_beta_ = beta;
+  return StepStatus::ok;
+}
+
+void TetBody::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const {
+  cholesky_.solve(rhs, out);
+}
+
+void TetBody::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) {
+  assert(generalized_impulse.size() == dof_count() && last_step_s_ > 0.0);
+  const VecX dv_free = cholesky_.solve(VecX(generalized_impulse));
+  VecX dv = VecX::Zero(3 * node_count());
+  for (Eigen::Index i = 0; i < node_count(); ++i) {
+    const Eigen::Index d = dof_index(i);
+    if (d < 0) continue;
+    dv.segment<3>(3 * i) = dv_free.segment<3>(d);
+    velocities_.col(i) += dv_free.segment<3>(d);
+    positions_.col(i) += last_step_s_ * dv_free.segment<3>(d);
+  }
+  // The core rows of A Δv_c = Hᵀλ carry no constraint impulse: the driver supplies A_cf Δv_c.
+  VecX k_dv;
+  pattern_.multiply(blocks_, dv, k_dv);
+  for (size_t c = 0; c < core_nodes_.size(); ++c) {
+    core_reaction_impulses_.segment<3>(3 * static_cast<Eigen::Index>(c)) +=
+        last_beta_ * k_dv.segment<3>(3 * core_nodes_[c]);
+  }
+}
+
+double TetBody::kinetic_energy() const {
+  double energy = 0.0;
+  for (Eigen::Index i = 0; i < node_count(); ++i) {
+    energy += 0.5 * masses_[i] * velocities_.col(i).squaredNorm();
+  }
+  return energy;
+}
+
+double TetBody::elastic_energy() const {
+  double energy = 0.0;
+  for (Eigen::Index e = 0; e < mesh_.tet_count(); ++e) {
+    const auto k = static_cast<size_t>(e);
+    energy += tet_energy(rest_[k], lame_, element_positions(positions_, k));
+  }
+  return energy;
+}
+
+void TetBody::set_positions(const Mat3X& positions_um) {
+  assert(positions_um.cols() == node_count());
+  positions_ = positions_um;
+}
+
+void TetBody::set_velocities(const Mat3X& velocities_um_per_s) {
+  assert(velocities_um_per_s.cols() == node_count());
+  velocities_ = velocities_um_per_s;
+}
+
+void TetBody::set_external_forces(const Mat3X& forces_pn) {
+  assert(forces_pn.cols() == node_count());
+  external_forces_ = forces_pn;
+}
+
+void TetBody::set_core_target(const Vec3& center_um) {
+  core_targets_.resize(3, static_cast<Eigen::Index>(core_nodes_.size()));
+  for (size_t c = 0; c < core_nodes_.size(); ++c) {
+    core_targets_.col(static_cast<Eigen::Index>(c)) =
+        mesh_.rest_positions.col(core_nodes_[c]) + (center_um - rest_centroid_);
+  }
+}
+
+void TetBody::set_core_target_positions(const Mat3X& positions_um) {
+  assert(positions_um.cols() == static_cast<Eigen::Index>(core_nodes_.size()));
+  core_targets_ = positions_um;
+}
+
+Mat3X TetBody::core_reaction_forces() const {
+  const auto count = static_cast<Eigen::Index>(core_nodes_.size());
+  if (!(last_step_s_ > 0.0)) return Mat3X::Zero(3, count);
+  return Eigen::Map<const Mat3X>(core_reaction_impulses_.data(), 3, count) / last_step_s_;
+}
+
+Mat3X TetBody::elastic_forces() const {
+  ElementState state;
+  evaluate_elements(positions_, state);
+  const VecX forces = gather_forces(state);
+  return Eigen::Map<const Mat3X>(forces.data(), 3, node_count());
+}
+
+Eigen::SparseMatrix<double> TetBody::stiffness_matrix() const {
+  ElementState state;
+  evaluate_elements(positions_, state);
+  std::vector<Mat3> blocks;
+  pattern_.assemble(rest_, state.rotated_gradients, lame_, blocks);
+  return pattern_.to_sparse(blocks);
+}
+
+VecX TetBody::von_mises_stress() const {
+  VecX stress(mesh_.tet_count());
+  for (Eigen::Index e = 0; e < mesh_.tet_count(); ++e) {
+    const auto k = static_cast<size_t>(e);
+    stress[e] = tet_von_mises_stress(rest_[k], lame_, element_positions(positions_, k));
+  }
+  return stress;
+}
+
+}  // namespace filosim

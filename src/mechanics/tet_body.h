@@ -1,0 +1,121 @@
+#pragma once
+// A cell body: corotational linear-elastic P1 tetrahedra (tet_element.h), lumped mass with the
+// numerical floor (tet_mass.h), Rayleigh damping D = r_M M + r_K K, linearised implicit Euler
+// (mechanics/component.h for the system and its sign convention; paper Sect. 2.2–2.3), solved
+// with CHOLMOD. A kinematic core (tet_core.h) is prescribed each step and eliminated, so the
+// system over the free nodes is SPD with no rigid mode.
+#include <vector>
+
+#include "geometry/tet_mesh.h"
+#include "mechanics/component.h"
+#include "mechanics/sparse_cholesky.h"
+#include "mechanics/tet_block_pattern.h"
+#include "mechanics/tet_element.h"
+#include "mechanics/tet_system_matrix.h"
+#include "scene/scene.h"
+
+namespace filosim {
+
+struct TetBodySettings {
+  double time_step_s = 0.01;     ///< h the mass floor is computed for [s], > 0
+  double min_mass_ratio = 0.01;  ///< floor m_i >= ratio h² K_ii (SolverSettings); >= 0
+  /// Kinematic nodes (select_core_nodes); empty: every node is free (the system then has the
+  /// rigid modes, held only by mass).
+  std::vector<Eigen::Index> core_nodes;
+};
+
+class TetBody final : public Component {
+ public:
+  /// mesh: rest positions [µm], which are also the initial positions; throws NumericalError for
+  /// a tetrahedron of non-positive volume, a node in no tetrahedron or a bad core index.
+  TetBody(TetMesh mesh, const Material& material, const TetBodySettings& settings);
+
+  // Component (mechanics/component.h).
+  Eigen::Index dof_count() const override { return 3 * free_node_count_; }
+  StepStatus free_motion(double h) override;
+  void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const override;
+  void apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) override;
+  double kinetic_energy() const override;
+  double elastic_energy() const override;
+
+  /// The first of node i's three free DoFs (x, y, z), or −1 for a core node.
+  Eigen::Index dof_index(Eigen::Index node) const {
+    return 3 * free_index_[static_cast<size_t>(node)];
+  }
+
+  const TetMesh& mesh() const { return mesh_; }
+  Eigen::Index node_count() const { return mesh_.node_count(); }
+  const Mat3X& positions() const { return positions_; }    ///< 3×n [µm]
+  const Mat3X& velocities() const { return velocities_; }  ///< 3×n [µm/s]
+  void set_positions(const Mat3X& positions_um);           ///< e.g. on resume
+  void set_velocities(const Mat3X& velocities_um_per_s);
+
+  /// External nodal forces, constant until set again: 3×n [pN].
+  void set_external_forces(const Mat3X& forces_pn);
+  const Mat3X& external_forces() const { return external_forces_; }
+
+  const std::vector<Eigen::Index>& core_nodes() const { return core_nodes_; }
+  Vec3 rest_centroid() const { return rest_centroid_; }
+  /// Where the core is at the end of the next step: core node i at rest_i + (center − rest
+  /// centroid), orientation kept [µm].
+  void set_core_target(const Vec3& center_um);
+  /// The same for arbitrary prescribed core positions, 3×|core| in core_nodes() order [µm].
+  void set_core_target_positions(const Mat3X& positions_um);
+  /// Force the driver exerted on each core node over the last step (free motion plus applied
+  /// impulses), 3×|core| [pN].
+  Mat3X core_reaction_forces() const;
+
+  /// Lumped masses after the floor [mg], and how many nodes the floor raised.
+  const VecX& nodal_masses() const { return masses_; }
+  int mass_floor_raised_count() const { return raised_count_; }
+
+  /// Elastic forces f_el at the current positions, 3×n [pN].
+  Mat3X elastic_forces() const;
+  /// K = Σ R K_e Rᵀ at the current positions, 3n×3n [pN/µm] (for tests and reports).
+  Eigen::SparseMatrix<double> stiffness_matrix() const;
+  /// A over the free DoFs (upper triangle) as last factorised by free_motion().
+  const SparseUpper& system_matrix() const { return system_.matrix(); }
+  const SparseCholesky& factorization() const { return cholesky_; }
+  /// von Mises stress per tetrahedron at the current positions [Pa].
+  VecX von_mises_stress() const;
+
+ private:
+  // Per tetrahedron at some positions: rotation, rotated shape gradients, nodal forces.
+  struct ElementState {
+    std::vector<PolarRotation> polar;
+    std::vector<Mat34> rotated_gradients;
+    std::vector<Mat34> forces;
+  };
+  void evaluate_elements(const Mat3X& x, ElementState& state) const;
+  Mat34 element_positions(const Mat3X& x, size_t e) const;
+  VecX gather_forces(const ElementState& state) const;
+  VecX mass_times(const VecX& v) const;
+
+  TetMesh mesh_;
+  LameParameters lame_;
+  double rayleigh_mass_per_s_;
+  double rayleigh_stiffness_s_;
+  std::vector<TetRestData> rest_;
+  TetBlockPattern pattern_;
+  std::vector<Eigen::Index> core_nodes_;
+  std::vector<Eigen::Index> free_index_;  // per node, −1 for core nodes
+  Eigen::Index free_node_count_ = 0;
+  // Per node: its (tet, local node) pairs, 4 e + a, ascending, for the force gather.
+  std::vector<int> incidence_begin_;
+  std::vector<int> incidences_;
+  TetSystemMatrix system_;
+  SparseCholesky cholesky_;
+  VecX masses_;
+  int raised_count_ = 0;
+  Vec3 rest_centroid_;
+
+  Mat3X positions_, velocities_, external_forces_;
+  Mat3X core_targets_;
+  VecX core_reaction_impulses_;  // 3|core| [pN·s]
+  double last_step_s_ = 0.0;
+  double last_beta_ = 0.0;    // h r_K + h² of the last step
+  ElementState state_;        // at the positions of the last free_motion()
+  std::vector<Mat3> blocks_;  // K at those positions
+};
+
+}  // namespace filosim
