@@ -85,6 +85,7 @@ void SparseCholesky::analyze(const SparseUpper& upper) {
   if (upper.rows() != upper.cols() || !upper.isCompressed()) {
     throw NumericalError("SparseCholesky::analyze needs a square, compressed matrix");
   }
+  serialize_openmp_regions_in_this_thread();
   cholmod_free_factor(&cholmod_->factor, &cholmod_->common);
   cholmod_sparse a = view(upper);
   cholmod_->factor = cholmod_analyze(&a, &cholmod_->common);
@@ -101,6 +102,7 @@ CholeskyStatus SparseCholesky::factorize(const SparseUpper& upper) {
   for (Eigen::Index k = 0; k < upper.nonZeros(); ++k) {
     if (!std::isfinite(values[k])) return status_ = CholeskyStatus::not_finite;
   }
+  serialize_openmp_regions_in_this_thread();
   cholmod_sparse a = view(upper);
   cholmod_factorize(&a, cholmod_->factor, &cholmod_->common);
   if (cholmod_->common.status == CHOLMOD_NOT_POSDEF) {
@@ -127,6 +129,7 @@ void SparseCholesky::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> o
   b.xtype = CHOLMOD_REAL;
   b.dtype = CHOLMOD_DOUBLE;
   Cholmod& c = *cholmod_;
+  serialize_openmp_regions_in_this_thread();
   cholmod_solve2(CHOLMOD_A, c.factor, &b, nullptr, &c.solution, nullptr, &c.work_y, &c.work_e,
                  &c.common);
   c.throw_on_error("solve");

@@ -18,6 +18,14 @@ void use_single_threaded_blas() {
   std::call_once(once, [] { openblas_set_num_threads(1); });
 }
 
+void serialize_openmp_regions_in_this_thread() {
+  // Looked up rather than linked: CHOLMOD brings libgomp, and filosim itself uses no OpenMP.
+  using SetLevels = void (*)(int);
+  static const auto set_max_active_levels =
+      reinterpret_cast<SetLevels>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
+  if (set_max_active_levels != nullptr) set_max_active_levels(0);
+}
+
 std::string blas_library_path() {
   // RTLD_DEFAULT searches the global scope in load order, the same lookup the dynamic linker
   // uses to bind libcholmod's undefined dgemm_.

@@ -166,6 +166,11 @@ VecX TetBody::mass_times(const VecX& v) const {
 
 StepStatus TetBody::free_motion(double h) {
   assert(h > 0.0);
+  // A NaN position need not make the SVD's rotation NaN, so the state itself is checked.
+  if (!positions_.allFinite() || !velocities_.allFinite() || !external_forces_.allFinite() ||
+      !core_targets_.allFinite()) {
+    return StepStatus::not_finite;
+  }
   evaluate_elements(positions_, state_);
   pattern_.assemble(rest_, state_.rotated_gradients, lame_, blocks_);
   const double alpha = 1.0 + h * rayleigh_mass_per_s_;

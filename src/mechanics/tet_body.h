@@ -40,7 +40,8 @@ class TetBody final : public Component {
 
   /// The first of node i's three free DoFs (x, y, z), or −1 for a core node.
   Eigen::Index dof_index(Eigen::Index node) const {
-    return 3 * free_index_[static_cast<size_t>(node)];
+    const Eigen::Index f = free_index_[static_cast<size_t>(node)];
+    return f < 0 ? -1 : 3 * f;
   }
 
   const TetMesh& mesh() const { return mesh_; }

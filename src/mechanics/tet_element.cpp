@@ -47,9 +47,10 @@ TetRestData tet_rest_data(const Mat34& rest_positions) {
 
 Mat3 tet_stiffness_block(const Mat34& rotated_gradients, double volume_um3,
                          const LameParameters& lame, int a, int b) {
-  const Vec3 ga = rotated_gradients.col(a), gb = rotated_gradients.col(b);
-  return volume_um3 * (lame.lambda_pa * ga * gb.transpose() + lame.mu_pa * gb * ga.transpose() +
-                       lame.mu_pa * ga.dot(gb) * Mat3::Identity());
+  // Through one outer product, so that block (b, a) is the transpose of (a, b) bit for bit.
+  const Mat3 outer = rotated_gradients.col(a) * rotated_gradients.col(b).transpose();
+  return volume_um3 * (lame.lambda_pa * outer + lame.mu_pa * outer.transpose() +
+                       lame.mu_pa * outer.trace() * Mat3::Identity());
 }
 
 namespace {

@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -79,8 +80,16 @@ TetMesh ellipsoid_mesh(int n, const Vec3& radii_um, const Vec3& center_um) {
   TetMesh mesh = box_mesh(2 * n, 2 * n, 2 * n, Vec3::Constant(2.0));
   for (Eigen::Index i = 0; i < mesh.node_count(); ++i) {
     const Vec3 p = mesh.rest_positions.col(i) - Vec3::Ones();
-    const double norm2 = p.norm();
-    const Vec3 on_ball = norm2 > 0.0 ? Vec3(p * (p.cwiseAbs().maxCoeff() / norm2)) : Vec3::Zero();
+    const double shell = p.cwiseAbs().maxCoeff();
+    Vec3 on_ball = Vec3::Zero();
+    if (shell > 0.0) {
+      // Each cube shell onto its sphere by the area-balancing map of the cube's surface
+      // (x ↦ x √(1 − y²/2 − z²/2 + y²z²/3), cyclically), which keeps cells of even size.
+      const Vec3 q = p / shell, q2 = q.cwiseProduct(q);
+      on_ball = shell * Vec3(q.x() * std::sqrt(1 - q2.y() / 2 - q2.z() / 2 + q2.y() * q2.z() / 3),
+                             q.y() * std::sqrt(1 - q2.z() / 2 - q2.x() / 2 + q2.z() * q2.x() / 3),
+                             q.z() * std::sqrt(1 - q2.x() / 2 - q2.y() / 2 + q2.x() * q2.y() / 3));
+    }
     mesh.rest_positions.col(i) = center_um + radii_um.cwiseProduct(on_ball);
   }
   orient_positively(mesh);

@@ -10,8 +10,9 @@ namespace filosim::test {
 /// An nx×ny×nz grid of cells over [0, size.x]×[0, size.y]×[0, size.z], six tets per cell.
 TetMesh box_mesh(int nx, int ny, int nz, const Vec3& size_um);
 
-/// A ball of the given radius around center: the cube [−1, 1]³ with 2n cells per side, mapped by
-/// p ↦ radius ‖p‖∞ p / ‖p‖₂, so the boundary is on the sphere. (2n + 1)³ nodes.
+/// A ball of the given radius around center: the cube [−1, 1]³ with 2n cells per side, each
+/// shell ‖p‖∞ = const mapped onto the sphere of radius ‖p‖∞ · radius, so the boundary is on the
+/// sphere. (2n + 1)³ nodes, cell size about radius / n.
 TetMesh ball_mesh(int n, double radius_um, const Vec3& center_um = Vec3::Zero());
 
 /// The ball stretched to an ellipsoid with these semi-axes.

@@ -8,3 +8,9 @@ function(filosim_add_benchmark name)
   set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
   add_dependencies(benchmarks ${name})
 endfunction()
+
+# Cell bodies: CHOLMOD factorisation and solve vs node count (issue 4).
+filosim_add_benchmark(bench_tet_cholesky
+  SOURCES bench_tet_cholesky.cpp ${PROJECT_SOURCE_DIR}/tests/mechanics/tet_test_meshes.cpp
+  LIBS filosim::mechanics ext::tbb)
+target_include_directories(bench_tet_cholesky PRIVATE ${PROJECT_SOURCE_DIR}/tests)
