@@ -1,9 +1,24 @@
+set(FILOSIM_TET_TEST_HELPERS
+    tet_test_cantilever.cpp
+    tet_test_elements.cpp
+    tet_test_meshes.cpp
+    tet_test_static.cpp)
+
 filosim_add_test_suite(mechanics
-  SOURCES tet_test_elements.cpp
-          tet_test_meshes.cpp
+  SOURCES ${FILOSIM_TET_TEST_HELPERS}
           test_sparse_cholesky.cpp
           test_tet_body.cpp
+          test_tet_cantilever.cpp
           test_tet_conditioning.cpp
           test_tet_element.cpp
           test_tet_patch.cpp
+          test_tet_relaxation.cpp
   LIBS filosim::mechanics ext::tbb)
+
+# Fine meshes (tens of seconds).
+filosim_add_test_suite(mechanics_heavy
+  SOURCES ${FILOSIM_TET_TEST_HELPERS}
+          test_tet_cantilever_heavy.cpp
+  LIBS filosim::mechanics ext::tbb
+  LABELS heavy
+  TIMEOUT 900)

@@ -1,6 +1,6 @@
 // Patch tests: an affine displacement imposed on the boundary of an irregular mesh must give
 // the same deformation gradient, hence the same strain, in every element (to 1e-10).
-//  - linear: the rest stiffness K solved for the interior nodes;
+//  - linear: the rest stiffness K solved for the interior nodes (with the boundary as core);
 //  - corotational: a large stretch, shear and rotation held by prescribed boundary nodes, the
 //    interior relaxed by the body's implicit steps from a perturbed start.
 #include <gtest/gtest.h>
@@ -8,11 +8,11 @@
 #include <iostream>
 
 #include "common/random.h"
-#include "mechanics/sparse_cholesky.h"
 #include "mechanics/tet_body.h"
 #include "tet_test_elements.h"
 #include "tet_test_materials.h"
 #include "tet_test_meshes.h"
+#include "tet_test_static.h"
 
 namespace filosim {
 namespace {
@@ -49,38 +49,12 @@ TEST(TetPatch, LinearDisplacementGivesUniformStrain) {
     const Vec3 c(0.1, -0.2, 0.3);
     const std::vector<Eigen::Index> boundary = test::boundary_nodes(mesh);
     const TetBody body(mesh, test::paper_body_material(), {test::kPaperTimeStep, 0.0, boundary});
-    const Eigen::SparseMatrix<double> k = body.stiffness_matrix();  // at rest: linear elasticity
-    // K_II u_I = −K_IB u_B over the free (interior) DoFs.
-    const Eigen::Index n = body.dof_count();
-    VecX u_boundary = VecX::Zero(3 * mesh.node_count());
-    for (const Eigen::Index i : boundary)
-      u_boundary.segment<3>(3 * i) = g * mesh.rest_positions.col(i) + c;
-    const VecX load = -(k * u_boundary);
-    std::vector<Eigen::Triplet<double>> t;
-    VecX rhs(n);
-    for (Eigen::Index col = 0; col < k.outerSize(); ++col) {
-      for (Eigen::SparseMatrix<double>::InnerIterator it(k, col); it; ++it) {
-        const Eigen::Index di = body.dof_index(it.row() / 3), dj = body.dof_index(col / 3);
-        if (di >= 0 && dj >= 0 && di + it.row() % 3 <= dj + col % 3) {
-          t.emplace_back(di + it.row() % 3, dj + col % 3, it.value());
-        }
-      }
-    }
+    VecX imposed(3 * mesh.node_count());
     for (Eigen::Index i = 0; i < mesh.node_count(); ++i) {
-      if (body.dof_index(i) >= 0) rhs.segment<3>(body.dof_index(i)) = load.segment<3>(3 * i);
+      imposed.segment<3>(3 * i) = g * mesh.rest_positions.col(i) + c;
     }
-    SparseUpper upper(n, n);
-    upper.setFromTriplets(t.begin(), t.end());
-    upper.makeCompressed();
-    SparseCholesky cholesky;
-    cholesky.analyze(upper);
-    ASSERT_EQ(cholesky.factorize(upper), CholeskyStatus::ok);
-    const VecX u_interior = cholesky.solve(rhs);
-    Mat3X x = mesh.rest_positions;
-    for (Eigen::Index i = 0; i < mesh.node_count(); ++i) {
-      const Eigen::Index d = body.dof_index(i);
-      x.col(i) += d >= 0 ? Vec3(u_interior.segment<3>(d)) : Vec3(u_boundary.segment<3>(3 * i));
-    }
+    const VecX u = test::solve_linear_static(body, imposed, VecX::Zero(imposed.size()));
+    const Mat3X x = mesh.rest_positions + Eigen::Map<const Mat3X>(u.data(), 3, mesh.node_count());
     const double error = worst_gradient_error(mesh, x, Mat3::Identity() + g);
     EXPECT_LT(error, 1e-10);
     std::cout << mesh.node_count() << " nodes: worst |grad u - G| = " << error << "\n";
