@@ -28,7 +28,25 @@ struct Sample {
   std::string kind;
   TetRestData rest;
   Mat34 x;
+  double step;  // finite-difference step [µm]
 };
+
+// The central-difference step, 1e-5 of the shortest altitude of the rest element: smaller,
+// roundoff in the energy (~1e-15 relative, through the SVD) dominates; larger, truncation does
+// on slivers.
+double fd_step(const TetRestData& rest) {
+  double largest_face = 0.0;
+  for (int skip = 0; skip < 4; ++skip) {
+    Mat3 p;
+    int f = 0;
+    for (int a = 0; a < 4; ++a) {
+      if (a != skip) p.col(f++) = rest.rest_positions.col(a);
+    }
+    largest_face =
+        std::max(largest_face, 0.5 * (p.col(1) - p.col(0)).cross(p.col(2) - p.col(0)).norm());
+  }
+  return 1e-5 * 3.0 * rest.volume_um3 / largest_face;
+}
 
 // Twenty random elements of each kind; every deformation also rotates and translates.
 std::vector<Sample> samples() {
@@ -46,7 +64,8 @@ std::vector<Sample> samples() {
          {std::pair{"moderate", moderate}, std::pair{"nearly flat", flat},
           std::pair{"inverted", inverted}}) {
       const Mat3 f = test::deformation_with_stretches(random, stretches);
-      out.push_back({kind, tet_rest_data(rest), test::deform(rest, f, t)});
+      const TetRestData data = tet_rest_data(rest);
+      out.push_back({kind, data, test::deform(rest, f, t), fd_step(data)});
     }
     // A sliver at rest: the fourth node 2 % of an edge above the opposite face.
     Mat34 sliver = rest;
@@ -54,7 +73,8 @@ std::vector<Sample> samples() {
         (rest.col(0) + rest.col(1) + rest.col(2)) / 3.0 +
         0.02 * (rest.col(1) - rest.col(0)).cross(rest.col(2) - rest.col(0)).normalized();
     const Mat3 f = test::deformation_with_stretches(random, moderate);
-    out.push_back({"sliver", tet_rest_data(sliver), test::deform(sliver, f, t)});
+    const TetRestData data = tet_rest_data(sliver);
+    out.push_back({"sliver", data, test::deform(sliver, f, t), fd_step(data)});
   }
   return out;
 }
@@ -65,7 +85,8 @@ TEST(TetElement, ForceIsMinusTheEnergyGradient) {
       return tet_energy(s.rest, kPaperBody, s.x + unflatten(d));
     };
     const VecX gradient = -flatten(tet_force(s.rest, kPaperBody, s.x));
-    EXPECT_TRUE(test::gradient_matches_finite_differences(energy, gradient, 1e-6, 1e-6)) << s.kind;
+    EXPECT_TRUE(test::gradient_matches_finite_differences(energy, gradient, s.step, 1e-6))
+        << s.kind;
   }
 }
 
@@ -75,7 +96,7 @@ TEST(TetElement, ConsistentTangentIsMinusTheForceJacobian) {
       return -flatten(tet_force(s.rest, kPaperBody, s.x + unflatten(d)));
     };
     const Mat12 k = tet_consistent_stiffness(s.rest, kPaperBody, s.x);
-    EXPECT_TRUE(test::jacobian_matches_finite_differences(minus_force, k, 1e-6, 1e-4)) << s.kind;
+    EXPECT_TRUE(test::jacobian_matches_finite_differences(minus_force, k, s.step, 1e-4)) << s.kind;
   }
 }
 
