@@ -56,6 +56,20 @@ std::vector<Eigen::Index> free_indices(Eigen::Index node_count,
   return index;
 }
 
+// The parameters lame_parameters() does not check.
+void check_parameters(const Material& material, const TetBodySettings& settings) {
+  if (!(material.density_mg_per_um3 > 0.0) || !(material.rayleigh_mass_per_s >= 0.0) ||
+      !(material.rayleigh_stiffness_s >= 0.0) || !(settings.time_step_s > 0.0) ||
+      !(settings.min_mass_ratio >= 0.0)) {
+    std::ostringstream msg;
+    msg << "tet body needs density > 0, Rayleigh coefficients >= 0, h > 0 and a mass ratio >= 0"
+        << ", got " << material.density_mg_per_um3 << " mg/um^3, " << material.rayleigh_mass_per_s
+        << " 1/s, " << material.rayleigh_stiffness_s << " s, " << settings.time_step_s << " s, "
+        << settings.min_mass_ratio;
+    throw NumericalError(msg.str());
+  }
+}
+
 Eigen::Map<const VecX> flat(const Mat3X& m) { return {m.data(), m.size()}; }
 
 bool all_finite(const VecX& v) { return v.allFinite(); }
@@ -72,6 +86,7 @@ TetBody::TetBody(TetMesh mesh, const Material& material, const TetBodySettings& 
       core_nodes_(settings.core_nodes),
       free_index_(free_indices(mesh_.node_count(), core_nodes_)),
       system_(pattern_, free_index_) {
+  check_parameters(material, settings);
   for (Eigen::Index i = 0; i < mesh_.node_count(); ++i) {
     if (pattern_.diagonal(i) < 0) {
       std::ostringstream msg;

@@ -26,8 +26,10 @@ struct TetBodySettings {
 
 class TetBody final : public Component {
  public:
-  /// mesh: rest positions [µm], which are also the initial positions; throws NumericalError for
-  /// a tetrahedron of non-positive volume, a node in no tetrahedron or a bad core index.
+  /// mesh: rest positions [µm], which are also the initial positions; material: E, ν, density,
+  /// Rayleigh coefficients as documented in scene/scene.h. Throws NumericalError for a
+  /// tetrahedron of non-positive volume, a node in no tetrahedron, a bad core index or a
+  /// parameter out of range (the scene loader reports bad user input before this).
   TetBody(TetMesh mesh, const Material& material, const TetBodySettings& settings);
 
   // Component (mechanics/component.h).

@@ -5,6 +5,7 @@
 #include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 #include <Eigen/Eigenvalues>
+#include <limits>
 
 #include "common/error.h"
 #include "common/random.h"
@@ -321,6 +322,13 @@ TEST(TetBody, RejectsBadMeshesAndCores) {
   loose.rest_positions.conservativeResize(3, mesh.node_count() + 1);
   loose.rest_positions.col(mesh.node_count()) = Vec3(5, 5, 5);
   EXPECT_THROW(TetBody(loose, material, settings()), NumericalError);
+  Material bad = material;
+  bad.density_mg_per_um3 = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(TetBody(mesh, bad, settings()), NumericalError);
+  bad = material;
+  bad.poisson = 0.5;
+  EXPECT_THROW(TetBody(mesh, bad, settings()), NumericalError);
+  EXPECT_THROW(TetBody(mesh, material, {0.0, 0.01, {}}), NumericalError);
   std::swap(mesh.tets(0, 2), mesh.tets(1, 2));
   EXPECT_THROW(TetBody(mesh, material, settings()), NumericalError);
 }
