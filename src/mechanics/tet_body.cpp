@@ -56,6 +56,23 @@ std::vector<Eigen::Index> free_indices(Eigen::Index node_count,
   return index;
 }
 
+// Per node, its (tetrahedron, local node) pairs as 4 e + a, ascending (CSR: begin, list).
+void node_incidences(const Mat4Xi& tets, Eigen::Index node_count, std::vector<int>& begin,
+                     std::vector<int>& list) {
+  std::vector<std::pair<Eigen::Index, int>> incidence;
+  for (Eigen::Index e = 0; e < tets.cols(); ++e) {
+    for (int a = 0; a < 4; ++a) incidence.emplace_back(tets(a, e), static_cast<int>(4 * e + a));
+  }
+  std::sort(incidence.begin(), incidence.end());
+  begin.assign(static_cast<size_t>(node_count) + 1, 0);
+  list.clear();
+  for (const auto& [node, code] : incidence) {
+    ++begin[static_cast<size_t>(node) + 1];
+    list.push_back(code);
+  }
+  for (size_t i = 0; i + 1 < begin.size(); ++i) begin[i + 1] += begin[i];
+}
+
 // The parameters lame_parameters() does not check.
 void check_parameters(const Material& material, const TetBodySettings& settings) {
   if (!(material.density_mg_per_um3 > 0.0) || !(material.rayleigh_mass_per_s >= 0.0) ||
@@ -71,8 +88,6 @@ void check_parameters(const Material& material, const TetBodySettings& settings)
 }
 
 Eigen::Map<const VecX> flat(const Mat3X& m) { return {m.data(), m.size()}; }
-
-bool all_finite(const VecX& v) { return v.allFinite(); }
 
 }  // namespace
 
@@ -96,20 +111,7 @@ TetBody::TetBody(TetMesh mesh, const Material& material, const TetBodySettings& 
   }
   free_node_count_ = mesh_.node_count() - static_cast<Eigen::Index>(core_nodes_.size());
 
-  std::vector<std::pair<Eigen::Index, int>> incidence;
-  for (Eigen::Index e = 0; e < mesh_.tet_count(); ++e) {
-    for (int a = 0; a < 4; ++a)
-      incidence.emplace_back(mesh_.tets(a, e), static_cast<int>(4 * e + a));
-  }
-  std::sort(incidence.begin(), incidence.end());
-  incidence_begin_.assign(static_cast<size_t>(mesh_.node_count()) + 1, 0);
-  for (const auto& [node, code] : incidence) {
-    ++incidence_begin_[static_cast<size_t>(node) + 1];
-    incidences_.push_back(code);
-  }
-  for (size_t i = 0; i + 1 < incidence_begin_.size(); ++i) {
-    incidence_begin_[i + 1] += incidence_begin_[i];
-  }
+  node_incidences(mesh_.tets, mesh_.node_count(), incidence_begin_, incidences_);
 
   positions_ = mesh_.rest_positions;
   velocities_ = Mat3X::Zero(3, mesh_.node_count());
@@ -179,6 +181,28 @@ VecX TetBody::mass_times(const VecX& v) const {
   return out;
 }
 
+VecX TetBody::system_times(const VecX& dv, double alpha, double beta) const {
+  VecX k_dv;
+  pattern_.multiply(blocks_, dv, k_dv);
+  return beta * k_dv + alpha * mass_times(dv);
+}
+
+VecX TetBody::free_part(const VecX& full) const {
+  VecX free(dof_count());
+  for (Eigen::Index i = 0; i < node_count(); ++i) {
+    const Eigen::Index d = dof_index(i);
+    if (d >= 0) free.segment<3>(d) = full.segment<3>(3 * i);
+  }
+  return free;
+}
+
+void TetBody::set_free_part(const VecX& free, VecX& full) const {
+  for (Eigen::Index i = 0; i < node_count(); ++i) {
+    const Eigen::Index d = dof_index(i);
+    if (d >= 0) full.segment<3>(3 * i) = free.segment<3>(d);
+  }
+}
+
 StepStatus TetBody::free_motion(double h) {
   assert(h > 0.0);
   // A NaN position need not make the SVD's rotation NaN, so the state itself is checked.
@@ -199,8 +223,8 @@ StepStatus TetBody::free_motion(double h) {
   const VecX v = flat(velocities_);
   VecX kv;
   pattern_.multiply(blocks_, v, kv);
-  VecX b = h * (flat(external_forces_) + gather_forces(state_) -
-                rayleigh_mass_per_s_ * mass_times(v) - (rayleigh_stiffness_s_ + h) * kv);
+  const VecX b = h * (flat(external_forces_) + gather_forces(state_) -
+                      rayleigh_mass_per_s_ * mass_times(v) - (rayleigh_stiffness_s_ + h) * kv);
 
   // The core's velocity change is prescribed; its columns of A move to the right-hand side.
   VecX dv = VecX::Zero(v.size());
@@ -210,28 +234,17 @@ StepStatus TetBody::free_motion(double h) {
         (core_targets_.col(static_cast<Eigen::Index>(c)) - positions_.col(i)) / h -
         v.segment<3>(3 * i);
   }
-  VecX a_dv;
-  pattern_.multiply(blocks_, dv, a_dv);
-  a_dv = beta * a_dv + alpha * mass_times(dv);
-  VecX b_free(dof_count());
-  for (Eigen::Index i = 0; i < node_count(); ++i) {
-    const Eigen::Index d = dof_index(i);
-    if (d >= 0) b_free.segment<3>(d) = b.segment<3>(3 * i) - a_dv.segment<3>(3 * i);
-  }
-  if (!all_finite(b_free)) return StepStatus::not_finite;
+  const VecX b_free = free_part(b - system_times(dv, alpha, beta));
+  if (!b_free.allFinite()) return StepStatus::not_finite;
   const VecX dv_free = cholesky_.solve(b_free);
-  if (!all_finite(dv_free)) return StepStatus::not_finite;
+  if (!dv_free.allFinite()) return StepStatus::not_finite;
+  set_free_part(dv_free, dv);
 
-  for (Eigen::Index i = 0; i < node_count(); ++i) {
-    const Eigen::Index d = dof_index(i);
-    if (d >= 0) dv.segment<3>(3 * i) = dv_free.segment<3>(d);
-  }
   // Reactions: what the core rows of A Δv = b lack, A Δv − b over the core nodes.
-  pattern_.multiply(blocks_, dv, a_dv);
-  a_dv = beta * a_dv + alpha * mass_times(dv) - b;
+  const VecX residual = system_times(dv, alpha, beta) - b;
   for (size_t c = 0; c < core_nodes_.size(); ++c) {
     core_reaction_impulses_.segment<3>(3 * static_cast<Eigen::Index>(c)) =
-        a_dv.segment<3>(3 * core_nodes_[c]);
+        residual.segment<3>(3 * core_nodes_[c]);
   }
 
   velocities_ += Eigen::Map<const Mat3X>(dv.data(), 3, node_count());
@@ -250,16 +263,13 @@ void TetBody::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) con
 
 void TetBody::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) {
   assert(generalized_impulse.size() == dof_count() && last_step_s_ > 0.0);
-  const VecX dv_free = cholesky_.solve(VecX(generalized_impulse));
   VecX dv = VecX::Zero(3 * node_count());
-  for (Eigen::Index i = 0; i < node_count(); ++i) {
-    const Eigen::Index d = dof_index(i);
-    if (d < 0) continue;
-    dv.segment<3>(3 * i) = dv_free.segment<3>(d);
-    velocities_.col(i) += dv_free.segment<3>(d);
-    positions_.col(i) += last_step_s_ * dv_free.segment<3>(d);
-  }
-  // The core rows of A Δv_c = Hᵀλ carry no constraint impulse: the driver supplies A_cf Δv_c.
+  set_free_part(cholesky_.solve(VecX(generalized_impulse)), dv);
+  const Eigen::Map<const Mat3X> dv_nodes(dv.data(), 3, node_count());
+  velocities_ += dv_nodes;
+  positions_ += last_step_s_ * dv_nodes;
+  // The core rows of A Δv = Hᵀλ carry no constraint impulse (H has no core columns): the
+  // driver supplies A_cf Δv_f = β K_cf Δv_f, the mass being diagonal.
   VecX k_dv;
   pattern_.multiply(blocks_, dv, k_dv);
   for (size_t c = 0; c < core_nodes_.size(); ++c) {

@@ -93,6 +93,9 @@ class TetBody final : public Component {
   Mat34 element_positions(const Mat3X& x, size_t e) const;
   VecX gather_forces(const ElementState& state) const;
   VecX mass_times(const VecX& v) const;
+  VecX system_times(const VecX& dv, double alpha, double beta) const;  // (α M + β K) Δv, 3n
+  VecX free_part(const VecX& full) const;                              // 3n -> dof_count()
+  void set_free_part(const VecX& free, VecX& full) const;  // dof_count() -> 3n, core untouched
 
   TetMesh mesh_;
   LameParameters lame_;
