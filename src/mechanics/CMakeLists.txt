@@ -12,5 +12,6 @@ filosim_add_module(mechanics
           tet_rotation.cpp
           tet_system_matrix.cpp
   PUBLIC_DEPS filosim::common filosim::geometry filosim::scene
-  # ext::openblas after ext::cholmod: it must serve CHOLMOD's BLAS calls (extern/openblas.cmake).
+  # ext::openblas: it must serve CHOLMOD's BLAS calls (extern/openblas.cmake; checked by
+  # SparseCholeskyBlas in tests/mechanics).
   PRIVATE_DEPS ext::cholmod ext::openblas ext::tbb ${CMAKE_DL_LIBS})
