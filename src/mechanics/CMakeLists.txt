@@ -1,4 +1,24 @@
 filosim_add_module(mechanics
-  SOURCES component.cpp rotation.cpp beam_section.cpp beam_element.cpp beam_mass.cpp
-          block_tridiagonal.cpp beam_chain.cpp
-  PUBLIC_DEPS filosim::common filosim::geometry)
+  SOURCES component.cpp
+          # cell bodies: corotational tetrahedra, CHOLMOD
+          material.cpp
+          sparse_cholesky.cpp
+          sparse_cholesky_blas.cpp
+          tet_block_pattern.cpp
+          tet_body.cpp
+          tet_core.cpp
+          tet_element.cpp
+          tet_mass.cpp
+          tet_rotation.cpp
+          tet_system_matrix.cpp
+          # filopodia: corotational Timoshenko beams, block Thomas
+          beam_chain.cpp
+          beam_element.cpp
+          beam_mass.cpp
+          beam_section.cpp
+          block_tridiagonal.cpp
+          rotation.cpp
+  PUBLIC_DEPS filosim::common filosim::geometry filosim::scene
+  # ext::openblas: it must serve CHOLMOD's BLAS calls (extern/openblas.cmake; checked by
+  # SparseCholeskyBlas in tests/mechanics).
+  PRIVATE_DEPS ext::cholmod ext::openblas ext::tbb ${CMAKE_DL_LIBS})

@@ -13,3 +13,8 @@ filosim_add_benchmark(bench_beam_chain SOURCES bench_beam_chain.cpp LIBS filosim
 # Optics (issue 9): FFT convolution against a plain FFT of the same size, FFTW_ESTIMATE against
 # FFTW_MEASURE, and the whole optics time per frame of the paper's two-cell frame.
 filosim_add_benchmark(bench_optics SOURCES bench_optics.cpp LIBS filosim::render ext::fftw ext::tbb)
+# Cell bodies: CHOLMOD factorisation and solve vs node count (issue 4).
+filosim_add_benchmark(bench_tet_cholesky
+  SOURCES bench_tet_cholesky.cpp ${PROJECT_SOURCE_DIR}/tests/mechanics/tet_test_meshes.cpp
+  LIBS filosim::mechanics ext::tbb)
+target_include_directories(bench_tet_cholesky PRIVATE ${PROJECT_SOURCE_DIR}/tests)
