@@ -1,0 +1,121 @@
+#include "collision/broadphase.h"
+
+#include <utility>
+
+#include "collision/bullet_types.h"
+
+namespace filosim {
+namespace {
+
+// Leaf pairs of collideTT(tree of a, tree of b): the first leaf is always from a's tree.
+class LeafPairs : public btDbvt::ICollide {
+ public:
+  LeafPairs(std::vector<Candidate>& out, Candidate pair) : out_(out), pair_(pair) {}
+
+  /// Within one chain: neighbouring segments are no pair.
+  void filter_neighbours(const CapsuleChain* chain) { neighbours_ = chain; }
+  /// A chain against its own body: the root segment against the triangles around the root.
+  void filter_root(const CapsuleChain* chain, bool chain_is_a) {
+    root_ = chain;
+    chain_is_a_ = chain_is_a;
+  }
+
+  void Process(const btDbvtNode* na, const btDbvtNode* nb) override {
+    int pa = PrimitiveTree::primitive(na), pb = PrimitiveTree::primitive(nb);
+    if (neighbours_) {
+      if (pa > pb) std::swap(pa, pb);
+      if (neighbours_->neighbours(pa, pb)) return;
+    }
+    if (root_ && (chain_is_a_ ? root_->root_filtered(pa, pb) : root_->root_filtered(pb, pa))) {
+      return;
+    }
+    Candidate c = pair_;
+    c.primitive_a = pa;
+    c.primitive_b = pb;
+    out_.push_back(c);
+  }
+
+ private:
+  std::vector<Candidate>& out_;
+  Candidate pair_;
+  const CapsuleChain* neighbours_ = nullptr;
+  const CapsuleChain* root_ = nullptr;
+  bool chain_is_a_ = false;
+};
+
+// Leaves of `tree` whose box reaches within `reach` of the plane (boxes are grown already).
+void plane_candidates(const PrimitiveTree& tree, const Plane& plane, double reach, Candidate pair,
+                      std::vector<Candidate>& out) {
+  if (tree.empty()) return;
+  std::vector<const btDbvtNode*> stack{tree.root()};
+  const Vec3 abs_normal = plane.normal.cwiseAbs();
+  while (!stack.empty()) {
+    const btDbvtNode* n = stack.back();
+    stack.pop_back();
+    const double lowest =
+        plane.height(from_bt(n->volume.Center())) - abs_normal.dot(from_bt(n->volume.Extents()));
+    if (!(lowest < reach)) continue;
+    if (n->isinternal()) {
+      stack.push_back(n->childs[1]);
+      stack.push_back(n->childs[0]);
+      continue;
+    }
+    pair.primitive_a = PrimitiveTree::primitive(n);
+    out.push_back(pair);
+  }
+}
+
+void component_pair(ComponentList& comps, int a, int b, PairClass cls, double half_alarm_um,
+                    std::vector<Candidate>& out) {
+  ProximityComponent& x = comps[a];
+  ProximityComponent& y = comps[b];
+  const Candidate pair{a, -1, b, -1, cls};
+  if (!x.tree.empty() && !y.tree.empty()) {
+    LeafPairs leaves(out, pair);
+    if (cls == PairClass::self && x.kind == ComponentKind::chain && x.chain->root_body() == b) {
+      leaves.filter_root(x.chain.get(), true);
+    } else if (cls == PairClass::self && y.kind == ComponentKind::chain &&
+               y.chain->root_body() == a) {
+      leaves.filter_root(y.chain.get(), false);
+    }
+    x.tree.dbvt().collideTT(x.tree.root(), y.tree.root(), leaves);
+  }
+  if (y.kind == ComponentKind::obstacle) {
+    const auto& planes = y.obstacle->planes();
+    const int first_plane = static_cast<int>(y.obstacle->pieces().size());
+    for (std::size_t p = 0; p < planes.size(); ++p) {
+      Candidate plane_pair = pair;
+      plane_pair.primitive_b = first_plane + static_cast<int>(p);
+      plane_candidates(x.tree, planes[p], half_alarm_um, plane_pair, out);
+    }
+  }
+}
+
+}  // namespace
+
+void find_candidates(ComponentList& comps, const CollisionClasses& classes, double half_alarm_um,
+                     std::vector<Candidate>& out) {
+  out.clear();
+  const int n = static_cast<int>(comps.size());
+  for (int i = 0; i < n; ++i) {
+    ProximityComponent& x = comps[i];
+    if (!x.active) continue;
+    if (x.kind == ComponentKind::chain && classes.self && !x.tree.empty()) {
+      LeafPairs leaves(out, Candidate{i, -1, i, -1, PairClass::self});
+      leaves.filter_neighbours(x.chain.get());
+      x.tree.dbvt().collideTT(x.tree.root(), x.tree.root(), leaves);
+    }
+    for (int j = i + 1; j < n; ++j) {
+      if (!comps[j].active) continue;
+      const auto cls = pair_class(x, comps[j], false);
+      if (!cls || !enabled(classes, *cls)) continue;
+      if (x.kind == ComponentKind::obstacle) {
+        component_pair(comps, j, i, *cls, half_alarm_um, out);
+      } else {
+        component_pair(comps, i, j, *cls, half_alarm_um, out);
+      }
+    }
+  }
+}
+
+}  // namespace filosim

@@ -1,0 +1,25 @@
+#pragma once
+// The broadphase: collideTT between the trees of every pair of components whose class is on,
+// collideTT of a chain's tree with itself (self pairs within one filopodium), and each plane
+// against the trees; the chain filters are applied to the leaf pairs found.
+#include <vector>
+
+#include "collision/proximity_component.h"
+
+namespace filosim {
+
+/// A primitive pair whose grown boxes overlap. a < b by component id, except that an obstacle
+/// is always b; within one chain, a's segment comes first.
+struct Candidate {
+  int component_a = -1;
+  int primitive_a = -1;
+  int component_b = -1;
+  int primitive_b = -1;
+  PairClass pair_class = PairClass::body_body;
+};
+
+/// Appends every candidate to `out` (cleared first). half_alarm_um: the growth of the leaf boxes.
+void find_candidates(ComponentList& components, const CollisionClasses& classes,
+                     double half_alarm_um, std::vector<Candidate>& out);
+
+}  // namespace filosim

@@ -1,0 +1,83 @@
+#pragma once
+// One contact record = one constraint row (ARCHITECTURE.md, "Contacts" and "Collision").
+//
+// Conventions, for every pair kind:
+// - Side a and side b: a has the smaller component id, except that an obstacle is always b. For
+//   two segments of one chain, a has the smaller segment index.
+// - point: the closest point on the primitive's core, i.e. on the triangle, on the capsule's
+//   axis, or on the obstacle's surface; for triangles and segments it is exactly
+//   Σ weights[i] · x(nodes[i]) at the positions of the last detection.
+// - normal n: unit, from a to b: moving b along n (or a against it) opens the gap.
+// - gap_um = n · (b.point − a.point) − (a.radius_um + b.radius_um): the signed
+//   surface-to-surface distance, positive when apart. The constraint layer subtracts
+//   contact_distance from it.
+// When the surfaces already interpenetrate the gap is negative and n still pushes the pair
+// apart:
+// - Disjoint primitives (positive core distance d along the unit direction u from a's point to
+//   b's): n = u and gap = d − radii, unless one point lies directly behind the other side's
+//   triangle (its orthogonal projection onto the triangle's plane falls inside the triangle, on
+//   the side opposite the outward normal): then that point is inside the body (or mesh
+//   obstacle) there, n = −u and gap = −d − radii. Only "directly behind a face" counts as
+//   inside: behind a triangle's edge or vertex a point may well be outside the body, so those
+//   pairs keep the unsigned distance.
+// - Intersecting triangles: n = normalize(n_a − n_b) from the outward normals (n_a when they
+//   are parallel), and gap = −(the distance b must move along n until the two triangles only
+//   touch); touching triangles get gap 0.
+// - A capsule axis crossing a triangle or a convex obstacle: EPA's minimal separation
+//   (used_epa = true). For a triangle it is kept where it leaves through the triangle's face;
+//   where it would leave sideways through an edge or inwards, which for a body's surface leads
+//   into the neighbouring triangle or deeper into the body, n = the outward normal (a capsule
+//   moved out) and the gap is −(the axis's depth along it) − r.
+// - Crossing capsule axes: n is the common perpendicular of the axes (either side separates;
+//   the one whose largest component is positive); gap = −(r_a + r_b), exactly the separation
+//   along n.
+// - Plane obstacles: the solid is behind the plane; the gap is the signed height of the
+//   primitive's lowest point above the plane, minus its radius.
+#include <array>
+#include <cstdint>
+
+#include "common/types.h"
+
+namespace filosim {
+
+/// The pair classes of effects.collisions (SCENE_FORMAT.md, [effects]).
+enum class PairClass : std::uint8_t {
+  body_body,              ///< bodies of two different cells
+  body_filopodium,        ///< a body and a filopodium of another cell
+  filopodium_filopodium,  ///< filopodia of two different cells
+  self,                   ///< within one cell (filopodium–own body beyond the root, ...)
+  obstacle,               ///< an obstacle or wall against a body or a filopodium
+};
+
+const char* to_string(PairClass c);
+
+enum class PrimitiveKind : std::uint8_t {
+  triangle,  ///< a body's boundary triangle: 3 nodes with barycentric weights
+  segment,   ///< a chain segment (a capsule): 2 nodes with weights (1 − t, t)
+  obstacle,  ///< a piece of a static obstacle: no nodes
+};
+
+/// One side of a contact.
+struct ContactSide {
+  int component = -1;  ///< the ProximityLayer's component id
+  /// Triangle: column of the body's Surface::triangles; segment: i for nodes (i, i + 1);
+  /// obstacle: the piece of the obstacle (its triangle for meshes). For warm-start matching.
+  int primitive = -1;
+  PrimitiveKind kind = PrimitiveKind::obstacle;
+  int node_count = 0;                    ///< 3 (triangle), 2 (segment), 0 (obstacle)
+  std::array<int, 3> nodes{-1, -1, -1};  ///< body: mesh node indices; chain: node indices
+  Vec3 weights = Vec3::Zero();           ///< interpolation weights of nodes, summing to 1
+  Vec3 point_um = Vec3::Zero();          ///< closest point on the core [µm]
+  double radius_um = 0.0;                ///< capsule radius; 0 for triangles and obstacles
+};
+
+struct Contact {
+  ContactSide a;
+  ContactSide b;
+  Vec3 normal = Vec3::UnitZ();  ///< unit, from a to b
+  double gap_um = 0.0;          ///< n · (b.point − a.point) − (a.radius + b.radius) [µm]
+  PairClass pair_class = PairClass::body_body;
+  bool used_epa = false;  ///< the penetration depth came from Bullet's EPA
+};
+
+}  // namespace filosim

@@ -1,0 +1,95 @@
+#include "collision/exact_pairs.h"
+
+#include <algorithm>
+
+#include "collision/directional_depth.h"
+#include "geometry/closest_points.h"
+
+namespace filosim {
+namespace {
+
+// Closest points closer than this, relative to the primitives' size, are taken as touching:
+// their difference no longer has a reliable direction.
+constexpr double kTouching = 1e-12;
+// Exact closest points: a projection off the closest point by more than this (relative to the
+// distance) is an edge or vertex region, not "directly behind".
+constexpr double kLateral = 1e-9;
+
+double max_edge(const TriangleVertices& t) {
+  return std::max({(t[1] - t[0]).norm(), (t[2] - t[1]).norm(), (t[0] - t[2]).norm()});
+}
+
+// Intersecting or touching triangles: the apart direction from both outward normals and the
+// depth along it (contact.h).
+PairGeometry intersecting_triangles(const TriangleVertices& a, const TriangleVertices& b,
+                                    const PairGeometry& touching) {
+  const Vec3 na = outward_normal(a), nb = outward_normal(b);
+  const Vec3 m = na - nb;
+  PairGeometry g = touching;
+  g.normal = m.norm() > 1e-9 ? Vec3(m.normalized()) : na;
+  if (!(g.normal.squaredNorm() > 0.0)) return g;  // degenerate triangles: keep the closest
+  const DirectionalDepth d = directional_depth(a, b, g.normal);
+  if (!d.found || !(d.depth > 0.0)) return g;
+  g.weights_a = d.weights_a;
+  g.weights_b = d.weights_b;
+  g.point_a = d.point_a;
+  g.point_b = d.point_b;
+  return g;
+}
+
+}  // namespace
+
+PairGeometry triangle_pair(const TriangleVertices& a, const TriangleVertices& b) {
+  const auto c = closest_triangle_triangle(a[0], a[1], a[2], b[0], b[1], b[2]);
+  PairGeometry g;
+  g.weights_a = c.barycentric_a;
+  g.weights_b = c.barycentric_b;
+  g.point_a = interpolate(a, c.barycentric_a);
+  g.point_b = interpolate(b, c.barycentric_b);
+  const Vec3 d = g.point_b - g.point_a;
+  const double dist = d.norm();
+  if (!(dist > kTouching * std::max(max_edge(a), max_edge(b)))) {
+    return intersecting_triangles(a, b, g);
+  }
+  const bool inside = directly_behind(g.point_b, g.point_a, outward_normal(a), kLateral) ||
+                      directly_behind(g.point_a, g.point_b, outward_normal(b), kLateral);
+  g.normal = (inside ? -d : d) / dist;
+  return g;
+}
+
+PairGeometry capsule_pair(const Capsule& a, const Capsule& b) {
+  const auto c = closest_segment_segment(a.axis[0], a.axis[1], b.axis[0], b.axis[1]);
+  PairGeometry g;
+  g.weights_a = Vec3(1.0 - c.s, c.s, 0.0);
+  g.weights_b = Vec3(1.0 - c.t, c.t, 0.0);
+  g.point_a = (1.0 - c.s) * a.axis[0] + c.s * a.axis[1];
+  g.point_b = (1.0 - c.t) * b.axis[0] + c.t * b.axis[1];
+  const Vec3 d = g.point_b - g.point_a;
+  const Vec3 da = a.axis[1] - a.axis[0], db = b.axis[1] - b.axis[0];
+  const double scale = std::max({da.norm(), db.norm(), a.radius_um + b.radius_um});
+  if (d.norm() > kTouching * scale) {
+    g.normal = d.normalized();
+    return g;
+  }
+  // Crossing axes: separating along the common perpendicular takes exactly r_a + r_b, on either
+  // side; the side is fixed by a rule of the axes alone (largest component positive) so that
+  // it does not depend on rounding.
+  Vec3 n = da.cross(db);
+  if (n.norm() > 1e-12 * da.norm() * db.norm()) {
+    n.normalize();
+    Eigen::Index largest = 0;
+    n.cwiseAbs().maxCoeff(&largest);
+    g.normal = n[largest] < 0.0 ? Vec3(-n) : n;
+    return g;
+  }
+  // Parallel (or point-like) axes on one line: across it, towards b's middle where that says.
+  const Vec3 axis = da.norm() > 0.0 ? da : db;
+  const Vec3 towards_b = 0.5 * (b.axis[0] + b.axis[1] - a.axis[0] - a.axis[1]);
+  n = axis.norm() > 0.0 ? Vec3(towards_b - towards_b.dot(axis) / axis.squaredNorm() * axis)
+                        : towards_b;
+  if (!(n.norm() > 1e-12 * scale)) n = axis.norm() > 0.0 ? axis.unitOrthogonal() : Vec3::UnitX();
+  g.normal = n.normalized();
+  return g;
+}
+
+}  // namespace filosim

@@ -1,0 +1,17 @@
+#pragma once
+// The narrowphase of one candidate: the pair kind picks the routine (exact closed forms for
+// triangle–triangle and capsule–capsule, GJK for capsule–triangle and convex obstacles,
+// analytic planes), and the result becomes a Contact of the two components.
+#include <optional>
+#include <vector>
+
+#include "collision/broadphase.h"
+#include "collision/gjk_query.h"
+
+namespace filosim {
+
+/// The contact of a candidate if its surfaces are closer than alarm_um.
+std::optional<Contact> narrowphase(const ComponentList& components, const Candidate& candidate,
+                                   GjkQuery& gjk, double alarm_um);
+
+}  // namespace filosim

@@ -1,0 +1,182 @@
+#include "collision/proximity_layer.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "collision/broadphase.h"
+#include "collision/narrowphase.h"
+#include "collision/scene_obstacles.h"
+#include "common/stopwatch.h"
+
+namespace filosim {
+
+struct ProximityLayer::Impl {
+  ProximitySettings settings;
+  ComponentList components;
+  std::vector<Candidate> candidates;
+  std::vector<Contact> contacts;
+  GjkQuery gjk;
+  ProximityStats stats;
+
+  double half_alarm() const { return 0.5 * settings.alarm_distance_um; }
+
+  ProximityComponent& at(int id) {
+    if (id < 0 || id >= static_cast<int>(components.size())) {
+      throw std::out_of_range("no proximity component " + std::to_string(id));
+    }
+    return components[static_cast<std::size_t>(id)];
+  }
+
+  // Adds a component built in place by fill(c), which only runs when some enabled class
+  // involves the component; nothing is kept if it throws.
+  template <class Fill>
+  int add(ComponentKind kind, int cell, const Fill& fill) {
+    ProximityComponent& c = components.emplace_back();
+    c.kind = kind;
+    c.cell = cell;
+    c.active = involved(settings.classes, kind);
+    try {
+      if (c.active) {
+        fill(c);
+        c.rebuild_tree(half_alarm());
+      }
+    } catch (...) {
+      components.pop_back();
+      throw;
+    }
+    return static_cast<int>(components.size()) - 1;
+  }
+
+  template <class Fill>
+  int add_obstacle(const Fill& fill) {
+    if (!settings.classes.obstacle) {
+      throw std::invalid_argument("an obstacle was added while the obstacle pair class is off");
+    }
+    return add(ComponentKind::obstacle, -1, [&](ProximityComponent& c) {
+      c.obstacle = std::make_unique<ObstacleSet>();
+      fill(*c.obstacle);
+    });
+  }
+
+  void refit() {
+    for (ProximityComponent& c : components) {
+      const bool moved = c.dirty || (c.obstacle && c.obstacle->follows_objects());
+      if (c.active && moved) c.refit(half_alarm());
+    }
+  }
+};
+
+ProximityLayer::ProximityLayer(const ProximitySettings& settings) {
+  if (!settings.classes.any()) {
+    throw std::invalid_argument("no collision pair class is on: build no proximity layer");
+  }
+  if (!(settings.alarm_distance_um > 0.0)) {
+    throw std::invalid_argument("the alarm distance must be > 0 µm");
+  }
+  impl_ = std::make_unique<Impl>();
+  impl_->settings = settings;
+}
+
+ProximityLayer::~ProximityLayer() = default;
+
+int ProximityLayer::add_body(int cell, const Surface& surface,
+                             const Eigen::Ref<const Mat3X>& positions) {
+  if (surface.triangles.size() > 0 && surface.triangles.maxCoeff() >= positions.cols()) {
+    throw std::invalid_argument("a surface triangle refers to a node beyond the positions");
+  }
+  return impl_->add(ComponentKind::body, cell, [&](ProximityComponent& c) {
+    c.body = std::make_unique<SurfaceComponent>();
+    c.body->triangles = surface.triangles;
+    c.body->triangle_tet = surface.triangle_tet;
+    c.body->positions = positions;
+  });
+}
+
+int ProximityLayer::add_chain(int cell, double radius_um, const Eigen::Ref<const Mat3X>& positions,
+                              ChainRoot root) {
+  if (!(radius_um > 0.0) || positions.cols() < 2) {
+    throw std::invalid_argument("a chain needs a radius > 0 and at least two nodes");
+  }
+  ProximityComponent* body = nullptr;
+  if (root.body >= 0) {
+    body = &impl_->at(root.body);
+    if (body->kind != ComponentKind::body || body->cell != cell) {
+      throw std::invalid_argument("a chain's root body must be a body of the chain's cell");
+    }
+  }
+  const double alarm = impl_->settings.alarm_distance_um;
+  const bool self = impl_->settings.classes.self;
+  return impl_->add(ComponentKind::chain, cell, [&](ProximityComponent& c) {
+    c.chain = std::make_unique<CapsuleChain>(radius_um, positions, alarm);
+    if (body && self) c.chain->set_root(root.body, *body->body, root.tet);
+  });
+}
+
+int ProximityLayer::add_obstacle(const ObstacleSpec& spec) {
+  return impl_->add_obstacle([&](ObstacleSet& set) { add_scene_obstacle(set, spec); });
+}
+
+int ProximityLayer::add_walls(const Vec3& domain_min_um, const Vec3& domain_max_um) {
+  return impl_->add_obstacle(
+      [&](ObstacleSet& set) { add_domain_walls(set, domain_min_um, domain_max_um); });
+}
+
+int ProximityLayer::add_collision_object(const btCollisionObject& object) {
+  return impl_->add_obstacle([&](ObstacleSet& set) { set.add_object(object); });
+}
+
+void ProximityLayer::set_positions(int component, const Eigen::Ref<const Mat3X>& positions) {
+  ProximityComponent& c = impl_->at(component);
+  if (c.kind == ComponentKind::obstacle) {
+    throw std::invalid_argument("obstacles are static: they take no positions");
+  }
+  if (!c.active) return;  // no enabled class involves it
+  const Mat3X& old = c.body ? c.body->positions : c.chain->positions();
+  if (positions.cols() != old.cols()) {
+    throw std::invalid_argument("component " + std::to_string(component) + " has " +
+                                std::to_string(old.cols()) + " nodes, not " +
+                                std::to_string(positions.cols()));
+  }
+  if (c.body) {
+    c.body->positions = positions;
+  } else {
+    c.chain->set_positions(positions);
+  }
+  c.dirty = true;
+}
+
+const std::vector<Contact>& ProximityLayer::detect() {
+  Impl& m = *impl_;
+  DetectionFigures f;
+  const long gjk_before = m.gjk.gjk_calls(), epa_before = m.gjk.epa_calls();
+  Stopwatch clock;
+  m.refit();
+  f.refit_s = clock.seconds();
+  clock.restart();
+  find_candidates(m.components, m.settings.classes, m.half_alarm(), m.candidates);
+  f.broadphase_s = clock.seconds();
+  clock.restart();
+  m.contacts.clear();
+  for (const Candidate& k : m.candidates) {
+    if (auto c = narrowphase(m.components, k, m.gjk, m.settings.alarm_distance_um)) {
+      m.contacts.push_back(*c);
+    }
+  }
+  f.narrowphase_s = clock.seconds();
+  f.candidate_pairs = static_cast<long>(m.candidates.size());
+  f.contacts = static_cast<long>(m.contacts.size());
+  f.gjk_calls = m.gjk.gjk_calls() - gjk_before;
+  f.epa_calls = m.gjk.epa_calls() - epa_before;
+  ++m.stats.detections;
+  m.stats.last = f;
+  m.stats.total += f;
+  return m.contacts;
+}
+
+int ProximityLayer::component_count() const { return static_cast<int>(impl_->components.size()); }
+ComponentKind ProximityLayer::kind(int component) const { return impl_->at(component).kind; }
+int ProximityLayer::cell(int component) const { return impl_->at(component).cell; }
+const ProximitySettings& ProximityLayer::settings() const { return impl_->settings; }
+const ProximityStats& ProximityLayer::stats() const { return impl_->stats; }
+
+}  // namespace filosim
