@@ -21,7 +21,9 @@ bool CapsuleChain::neighbours(int s0, int s1) const {
   if (s0 > s1) std::swap(s0, s1);
   // Arc length strictly between the segments: from the end of s0 to the start of s1.
   const double between = rest_arc_um_[s1] - rest_arc_um_[s0 + 1];
-  return between < 2.0 * radius_um_ + alarm_um_;
+  // The tolerance settles ties (segments exactly at the reach) towards "neighbours", so rounding
+  // in the arc lengths cannot turn a straight chain's farthest-reaching pair into a contact.
+  return between < (2.0 * radius_um_ + alarm_um_) * (1.0 + 1e-9);
 }
 
 void CapsuleChain::set_root(int body_component, const SurfaceComponent& body, int root_tet) {

@@ -3,9 +3,10 @@
 // "Collision"), with EPA for intersecting cores, counted.
 //
 // Bullet's absolute defaults on this path, each checked for µm:
-// - btVoronoiSimplexSolver's equal-vertex threshold (1e-12, squared length, in double builds)
-//   ends GJK when a new support point lies within 1e-6 µm of the simplex: the distance is then
-//   only good to ~1e-6 µm. It is set to kEqualVertexThresholdUm2 (an error bound of 1e-10 µm).
+// - btVoronoiSimplexSolver's equal-vertex threshold (1e-12, a squared length, in double
+//   builds): a new support point within 1e-6 µm of the simplex ends GJK, so features shorter
+//   than that (a nearly collapsed segment) are resolved only to ~1e-6 µm. It is set to
+//   kEqualVertexThresholdUm2 (1e-10 µm).
 // - Margins: shapes are inflated by their margin (CONVEX_DISTANCE_MARGIN = 0.04 by default,
 //   four contact distances in µm). Triangles and boxes we build get margin 0; a capsule's margin
 //   is its radius and a sphere's its radius, so GJK's distance is surface to surface.
