@@ -1,5 +1,6 @@
 #include "collision/broadphase.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "collision/bullet_types.h"
@@ -66,7 +67,7 @@ void plane_candidates(const PrimitiveTree& tree, const Plane& plane, double reac
 }
 
 void component_pair(ComponentList& comps, int a, int b, PairClass cls, double half_alarm_um,
-                    std::vector<Candidate>& out) {
+                    btDbvt& scratch, std::vector<Candidate>& out) {
   ProximityComponent& x = comps[a];
   ProximityComponent& y = comps[b];
   const Candidate pair{a, -1, b, -1, cls};
@@ -78,7 +79,7 @@ void component_pair(ComponentList& comps, int a, int b, PairClass cls, double ha
                y.chain->root_body() == a) {
       leaves.filter_root(y.chain.get(), false);
     }
-    x.tree.dbvt().collideTT(x.tree.root(), y.tree.root(), leaves);
+    scratch.collideTTpersistentStack(x.tree.root(), y.tree.root(), leaves);
   }
   if (y.kind == ComponentKind::obstacle) {
     const auto& planes = y.obstacle->planes();
@@ -91,29 +92,66 @@ void component_pair(ComponentList& comps, int a, int b, PairClass cls, double ha
   }
 }
 
+// Component pairs (i < j) whose root boxes overlap, by sweeping their x extents, and every
+// pairing with an obstacle that has planes (unbounded); sorted, so contacts come in one order.
+std::vector<std::pair<int, int>> overlapping_components(const ComponentList& comps) {
+  struct Extent {
+    double lo, hi;
+    int id;
+  };
+  std::vector<Extent> boxes;
+  std::vector<int> unbounded;
+  for (int i = 0; i < static_cast<int>(comps.size()); ++i) {
+    const ProximityComponent& c = comps[i];
+    if (!c.active) continue;
+    if (c.obstacle && !c.obstacle->planes().empty()) unbounded.push_back(i);
+    if (!c.tree.empty()) {
+      boxes.push_back({c.tree.root()->volume.Mins().x(), c.tree.root()->volume.Maxs().x(), i});
+    }
+  }
+  std::sort(boxes.begin(), boxes.end(),
+            [](const Extent& a, const Extent& b) { return a.lo < b.lo; });
+  std::vector<std::pair<int, int>> pairs;
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    const btDbvtVolume& vk = comps[boxes[k].id].tree.root()->volume;
+    for (std::size_t m = k + 1; m < boxes.size() && boxes[m].lo <= boxes[k].hi; ++m) {
+      if (Intersect(vk, comps[boxes[m].id].tree.root()->volume)) {
+        pairs.emplace_back(std::min(boxes[k].id, boxes[m].id), std::max(boxes[k].id, boxes[m].id));
+      }
+    }
+  }
+  for (const int u : unbounded) {
+    for (int i = 0; i < static_cast<int>(comps.size()); ++i) {
+      if (i != u && comps[i].active) pairs.emplace_back(std::min(i, u), std::max(i, u));
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
 }  // namespace
 
 void find_candidates(ComponentList& comps, const CollisionClasses& classes, double half_alarm_um,
-                     std::vector<Candidate>& out) {
+                     btDbvt& scratch, std::vector<Candidate>& out) {
   out.clear();
   const int n = static_cast<int>(comps.size());
-  for (int i = 0; i < n; ++i) {
-    ProximityComponent& x = comps[i];
-    if (!x.active) continue;
-    if (x.kind == ComponentKind::chain && classes.self && !x.tree.empty()) {
+  if (classes.self) {
+    for (int i = 0; i < n; ++i) {
+      ProximityComponent& x = comps[i];
+      if (!x.active || x.kind != ComponentKind::chain || x.tree.empty()) continue;
       LeafPairs leaves(out, Candidate{i, -1, i, -1, PairClass::self});
       leaves.filter_neighbours(x.chain.get());
-      x.tree.dbvt().collideTT(x.tree.root(), x.tree.root(), leaves);
+      scratch.collideTTpersistentStack(x.tree.root(), x.tree.root(), leaves);
     }
-    for (int j = i + 1; j < n; ++j) {
-      if (!comps[j].active) continue;
-      const auto cls = pair_class(x, comps[j], false);
-      if (!cls || !enabled(classes, *cls)) continue;
-      if (x.kind == ComponentKind::obstacle) {
-        component_pair(comps, j, i, *cls, half_alarm_um, out);
-      } else {
-        component_pair(comps, i, j, *cls, half_alarm_um, out);
-      }
+  }
+  for (const auto& [i, j] : overlapping_components(comps)) {
+    const auto cls = pair_class(comps[i], comps[j], false);
+    if (!cls || !enabled(classes, *cls)) continue;
+    if (comps[i].kind == ComponentKind::obstacle) {
+      component_pair(comps, j, i, *cls, half_alarm_um, scratch, out);
+    } else {
+      component_pair(comps, i, j, *cls, half_alarm_um, scratch, out);
     }
   }
 }

@@ -1,5 +1,6 @@
 #pragma once
-// The broadphase: collideTT between the trees of every pair of components whose class is on,
+// The broadphase: collideTT between the trees of every pair of components whose class is on and
+// whose root boxes overlap,
 // collideTT of a chain's tree with itself (self pairs within one filopodium), and each plane
 // against the trees; the chain filters are applied to the leaf pairs found.
 #include <vector>
@@ -18,8 +19,9 @@ struct Candidate {
   PairClass pair_class = PairClass::body_body;
 };
 
-/// Appends every candidate to `out` (cleared first). half_alarm_um: the growth of the leaf boxes.
+/// Every candidate, into `out` (cleared first). half_alarm_um: the growth of the leaf boxes;
+/// scratch: any btDbvt, whose traversal stack is reused from call to call.
 void find_candidates(ComponentList& components, const CollisionClasses& classes,
-                     double half_alarm_um, std::vector<Candidate>& out);
+                     double half_alarm_um, btDbvt& scratch, std::vector<Candidate>& out);
 
 }  // namespace filosim

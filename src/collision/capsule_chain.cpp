@@ -26,23 +26,35 @@ bool CapsuleChain::neighbours(int s0, int s1) const {
   return between < (2.0 * radius_um_ + alarm_um_) * (1.0 + 1e-9);
 }
 
-void CapsuleChain::set_root(int body_component, const SurfaceComponent& body, int root_tet) {
+void CapsuleChain::set_root(int body_component, const SurfaceComponent& body,
+                            const PrimitiveTree& body_tree, int root_tet) {
   root_body_ = body_component;
   root_triangles_.clear();
+  for (int t = 0; t < static_cast<int>(body.triangle_tet.size()); ++t) {
+    if (root_tet >= 0 && body.triangle_tet[t] == root_tet) root_triangles_.push_back(t);
+  }
+  // The triangles the root segment touches at rest: those whose (grown) boxes meet its box grown
+  // by its reach, then the exact distance.
+  struct Near : btDbvt::ICollide {
+    std::vector<int> leaves;
+    void Process(const btDbvtNode* leaf) override {
+      leaves.push_back(PrimitiveTree::primitive(leaf));
+    }
+  } near;
   const Capsule first = capsule(0);
   const double reach = radius_um_ + alarm_um_;
-  const Vec3 lo = first.axis[0].cwiseMin(first.axis[1]).array() - reach;
-  const Vec3 hi = first.axis[0].cwiseMax(first.axis[1]).array() + reach;
-  for (int t = 0; t < body.primitive_count(); ++t) {
-    const bool of_root_tet = root_tet >= 0 && t < static_cast<int>(body.triangle_tet.size()) &&
-                             body.triangle_tet[t] == root_tet;
-    const TriangleVertices v = body.triangle(t);
-    const Vec3 tlo = v[0].cwiseMin(v[1]).cwiseMin(v[2]), thi = v[0].cwiseMax(v[1]).cwiseMax(v[2]);
-    const bool near =
-        (tlo.array() <= hi.array()).all() && (thi.array() >= lo.array()).all() &&
-        closest_segment_triangle(first.axis[0], first.axis[1], v[0], v[1], v[2]).distance < reach;
-    if (of_root_tet || near) root_triangles_.push_back(t);
+  if (!body_tree.empty()) {
+    body_tree.dbvt().collideTV(body_tree.root(), expanded_box(first.axis, reach), near);
   }
+  for (const int t : near.leaves) {
+    const TriangleVertices v = body.triangle(t);
+    if (closest_segment_triangle(first.axis[0], first.axis[1], v[0], v[1], v[2]).distance < reach) {
+      root_triangles_.push_back(t);
+    }
+  }
+  std::sort(root_triangles_.begin(), root_triangles_.end());
+  root_triangles_.erase(std::unique(root_triangles_.begin(), root_triangles_.end()),
+                        root_triangles_.end());
 }
 
 bool CapsuleChain::root_filtered(int segment, int triangle) const {

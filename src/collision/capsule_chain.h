@@ -33,7 +33,9 @@ class CapsuleChain {
   /// The root filter against the chain's own body: its first segment against the triangles it
   /// touches at rest (within its radius plus the alarm distance of the segment's axis) and the
   /// faces of the root tetrahedron. Set once, from the body at the chain's rest positions.
-  void set_root(int body_component, const SurfaceComponent& body, int root_tet);
+  /// body_tree: the body's tree over its triangles.
+  void set_root(int body_component, const SurfaceComponent& body, const PrimitiveTree& body_tree,
+                int root_tet);
   int root_body() const { return root_body_; }
   bool root_filtered(int segment, int triangle) const;
 

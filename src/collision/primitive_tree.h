@@ -37,6 +37,7 @@ class PrimitiveTree {
   int size() const { return static_cast<int>(leaves_.size()); }
   /// btDbvt's collideTT is a member that only uses its arguments; any tree can run it.
   btDbvt& dbvt() { return tree_; }
+  const btDbvt& dbvt() const { return tree_; }
 
   static int primitive(const btDbvtNode* leaf) {
     return static_cast<int>(reinterpret_cast<std::intptr_t>(leaf->data));

@@ -14,6 +14,7 @@ struct ProximityLayer::Impl {
   ProximitySettings settings;
   ComponentList components;
   std::vector<Candidate> candidates;
+  btDbvt traversal;  ///< only its stack is used, kept from detection to detection
   std::vector<Contact> contacts;
   GjkQuery gjk;
   ProximityStats stats;
@@ -108,7 +109,7 @@ int ProximityLayer::add_chain(int cell, double radius_um, const Eigen::Ref<const
   const bool self = impl_->settings.classes.self;
   return impl_->add(ComponentKind::chain, cell, [&](ProximityComponent& c) {
     c.chain = std::make_unique<CapsuleChain>(radius_um, positions, alarm);
-    if (body && self) c.chain->set_root(root.body, *body->body, root.tet);
+    if (body && self) c.chain->set_root(root.body, *body->body, body->tree, root.tet);
   });
 }
 
@@ -153,7 +154,7 @@ const std::vector<Contact>& ProximityLayer::detect() {
   m.refit();
   f.refit_s = clock.seconds();
   clock.restart();
-  find_candidates(m.components, m.settings.classes, m.half_alarm(), m.candidates);
+  find_candidates(m.components, m.settings.classes, m.half_alarm(), m.traversal, m.candidates);
   f.broadphase_s = clock.seconds();
   clock.restart();
   m.contacts.clear();
