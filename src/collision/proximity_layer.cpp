@@ -6,6 +6,7 @@
 #include "collision/broadphase.h"
 #include "collision/narrowphase.h"
 #include "collision/scene_obstacles.h"
+#include "common/error.h"
 #include "common/stopwatch.h"
 
 namespace filosim {
@@ -132,6 +133,11 @@ void ProximityLayer::set_positions(int component, const Eigen::Ref<const Mat3X>&
     throw std::invalid_argument("obstacles are static: they take no positions");
   }
   if (!c.active) return;  // no enabled class involves it
+  // A NaN box overlaps nothing: contacts would vanish without a word.
+  if (!positions.allFinite()) {
+    throw NumericalError("proximity component " + std::to_string(component) +
+                         ": non-finite node positions");
+  }
   const Mat3X& old = c.body ? c.body->positions : c.chain->positions();
   if (positions.cols() != old.cols()) {
     throw std::invalid_argument("component " + std::to_string(component) + " has " +

@@ -65,7 +65,9 @@ class ProximityLayer {
   int add_collision_object(const btCollisionObject& object);
   // The obstacle additions throw std::invalid_argument when the obstacle class is off.
 
-  /// New node positions of a body or chain, same shape as when added.
+  /// New node positions of a body or chain, same shape as when added. Throws NumericalError
+  /// for a NaN or infinite position (the stepper reports it), std::invalid_argument for a wrong
+  /// shape or an obstacle.
   void set_positions(int component, const Eigen::Ref<const Mat3X>& positions);
 
   /// Refit, broadphase, narrowphase: every primitive pair of an enabled class closer than the

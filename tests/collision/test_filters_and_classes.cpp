@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "collision/proximity_layer.h"
+#include "common/error.h"
 #include "test_shapes.h"
 
 namespace filosim {
@@ -185,6 +186,16 @@ TEST_F(EveryClass, EachClassAloneFindsExactlyItsPairs) {
     total += of_class;
   }
   EXPECT_EQ(total, all.size());
+}
+
+TEST(LayerInput, NonFinitePositionsAreReportedNotIgnored) {
+  ProximityLayer layer({0.3, only_self()});
+  const int chain =
+      layer.add_chain(1, 0.15, test::straight_chain(Vec3::Zero(), Vec3::UnitX(), 4, 0.25));
+  Mat3X x = test::straight_chain(Vec3::Zero(), Vec3::UnitX(), 4, 0.25);
+  x(1, 2) = std::nan("");
+  EXPECT_THROW(layer.set_positions(chain, x), NumericalError);
+  EXPECT_THROW(layer.set_positions(chain, Mat3X::Zero(3, 3)), std::invalid_argument);
 }
 
 }  // namespace
