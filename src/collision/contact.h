@@ -23,16 +23,22 @@
 // - Intersecting triangles: n = normalize(n_a − n_b) from the outward normals (n_a when they
 //   are parallel), and gap = −(the distance b must move along n until the two triangles only
 //   touch); touching triangles get gap 0.
-// - A capsule axis crossing a triangle or a convex obstacle: EPA's minimal separation
-//   (used_epa = true). For a triangle it is kept where it leaves through the triangle's face;
-//   where it would leave sideways through an edge or inwards, which for a body's surface leads
-//   into the neighbouring triangle or deeper into the body, n = the outward normal (a capsule
-//   moved out) and the gap is −(the axis's depth along it) − r.
+// - A capsule axis crossing a triangle, or a capsule axis or triangle intersecting a convex
+//   obstacle: EPA's minimal separation (used_epa = true). For a capsule through a triangle it
+//   is kept where it leaves through the triangle's face; where it would leave sideways through
+//   an edge or inwards, which for a body's surface leads into the neighbouring triangle or
+//   deeper into the body, n moves the capsule out along the triangle's outward normal and the
+//   gap is −(the axis's depth along that normal) − r.
 // - Crossing capsule axes: n is the common perpendicular of the axes (either side separates;
 //   the one whose largest component is positive); gap = −(r_a + r_b), exactly the separation
 //   along n.
 // - Plane obstacles: the solid is behind the plane; the gap is the signed height of the
 //   primitive's lowest point above the plane, minus its radius.
+// Which pairs are reported: every pair of an enabled class whose unsigned surface distance is
+// below the alarm distance (planes: whose signed height is; a point further inside a body than
+// the alarm distance is not seen from the faces above it, and proactive detection keeps it from
+// getting there). One contact per pair of
+// primitives; an obstacle's primitives are its convex pieces, triangles and planes.
 #include <array>
 #include <cstdint>
 

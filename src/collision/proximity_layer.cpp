@@ -81,11 +81,22 @@ ProximityLayer::ProximityLayer(const ProximitySettings& settings) {
 
 ProximityLayer::~ProximityLayer() = default;
 
+namespace {
+
+void require_finite(const Eigen::Ref<const Mat3X>& positions, const std::string& what) {
+  // A NaN box overlaps nothing: contacts would vanish without a word.
+  if (!positions.allFinite()) throw NumericalError(what + ": non-finite node positions");
+}
+
+}  // namespace
+
 int ProximityLayer::add_body(int cell, const Surface& surface,
                              const Eigen::Ref<const Mat3X>& positions) {
-  if (surface.triangles.size() > 0 && surface.triangles.maxCoeff() >= positions.cols()) {
+  if (surface.triangles.size() > 0 &&
+      (surface.triangles.minCoeff() < 0 || surface.triangles.maxCoeff() >= positions.cols())) {
     throw std::invalid_argument("a surface triangle refers to a node beyond the positions");
   }
+  require_finite(positions, "the body of cell " + std::to_string(cell));
   return impl_->add(ComponentKind::body, cell, [&](ProximityComponent& c) {
     c.body = std::make_unique<SurfaceComponent>();
     c.body->triangles = surface.triangles;
@@ -99,6 +110,7 @@ int ProximityLayer::add_chain(int cell, double radius_um, const Eigen::Ref<const
   if (!(radius_um > 0.0) || positions.cols() < 2) {
     throw std::invalid_argument("a chain needs a radius > 0 and at least two nodes");
   }
+  require_finite(positions, "a chain of cell " + std::to_string(cell));
   ProximityComponent* body = nullptr;
   if (root.body >= 0) {
     body = &impl_->at(root.body);
@@ -133,11 +145,7 @@ void ProximityLayer::set_positions(int component, const Eigen::Ref<const Mat3X>&
     throw std::invalid_argument("obstacles are static: they take no positions");
   }
   if (!c.active) return;  // no enabled class involves it
-  // A NaN box overlaps nothing: contacts would vanish without a word.
-  if (!positions.allFinite()) {
-    throw NumericalError("proximity component " + std::to_string(component) +
-                         ": non-finite node positions");
-  }
+  require_finite(positions, "proximity component " + std::to_string(component));
   const Mat3X& old = c.body ? c.body->positions : c.chain->positions();
   if (positions.cols() != old.cols()) {
     throw std::invalid_argument("component " + std::to_string(component) + " has " +
