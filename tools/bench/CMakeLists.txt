@@ -9,4 +9,9 @@ function(filosim_add_benchmark name)
   add_dependencies(benchmarks ${name})
 endfunction()
 
+filosim_add_benchmark(bench_beam_chain SOURCES bench_beam_chain.cpp LIBS filosim::mechanics)
+# Optics (issue 9): FFT convolution against a plain FFT of the same size, FFTW_ESTIMATE against
+# FFTW_MEASURE, and the whole optics time per frame of the paper's two-cell frame.
+filosim_add_benchmark(bench_optics SOURCES bench_optics.cpp LIBS filosim::render ext::fftw ext::tbb)
+# Proximity detection (issue 6): time per step against the number of primitives, 1k to 100k.
 filosim_add_benchmark(bench_collision SOURCES bench_collision.cpp LIBS filosim::collision)
