@@ -1,6 +1,10 @@
+# Public headers here (installed); internal/ holds the machinery behind them (not installed).
 filosim_add_module(collision
-  SOURCES broadphase.cpp bullet_file.cpp capsule_chain.cpp contact.cpp contact_vtk.cpp
-          directional_depth.cpp exact_pairs.cpp gjk_pairs.cpp gjk_query.cpp mesh_file.cpp
-          narrowphase.cpp obstacle_set.cpp pair_geometry.cpp plane_pairs.cpp primitive_tree.cpp
-          proximity_component.cpp proximity_layer.cpp scene_obstacles.cpp scene_proximity.cpp
+  SOURCES bullet_file.cpp contact.cpp contact_vtk.cpp mesh_file.cpp proximity_layer.cpp
+          scene_proximity.cpp
+          internal/broadphase.cpp internal/capsule_chain.cpp internal/directional_depth.cpp
+          internal/exact_pairs.cpp internal/gjk_pairs.cpp internal/gjk_query.cpp
+          internal/narrowphase.cpp internal/obstacle_set.cpp internal/pair_geometry.cpp
+          internal/plane_pairs.cpp internal/primitive_tree.cpp internal/proximity_component.cpp
+          internal/scene_obstacles.cpp
   PUBLIC_DEPS filosim::common filosim::scene filosim::geometry ext::bullet)

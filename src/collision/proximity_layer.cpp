@@ -3,9 +3,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "collision/broadphase.h"
-#include "collision/narrowphase.h"
-#include "collision/scene_obstacles.h"
+#include "collision/internal/broadphase.h"
+#include "collision/internal/narrowphase.h"
+#include "collision/internal/scene_obstacles.h"
 #include "common/error.h"
 #include "common/stopwatch.h"
 

@@ -25,6 +25,11 @@
 #include "geometry/surface.h"
 #include "scene/scene.h"
 
+// btCollisionObject's layout depends on btScalar: a caller must see Bullet in double precision,
+// as the library does (bullet-float64, which ext::bullet passes on).
+#ifndef BT_USE_DOUBLE_PRECISION
+#error "filosim's collision layer uses Bullet in double precision: define BT_USE_DOUBLE_PRECISION"
+#endif
 class btCollisionObject;
 
 namespace filosim {

@@ -4,3 +4,13 @@ filosim_add_test_suite(collision
           test_bullet_user.cpp test_scene_proximity.cpp test_bullet_setup.cpp
           test_contact_vtk.cpp
   LIBS filosim::collision)
+
+# A Bullet user's program built against the installed package only (consumer/): installs the
+# build into a scratch prefix first, so it needs the whole build (label "install").
+add_test(NAME collision.bullet_user_builds_against_installed_headers
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_work
+                 -P ${PROJECT_SOURCE_DIR}/tests/install/install_and_build.cmake)
+set_tests_properties(collision.bullet_user_builds_against_installed_headers PROPERTIES
+                     LABELS install TIMEOUT 600)

@@ -5,9 +5,9 @@
 
 #include <BulletCollision/CollisionShapes/btTriangleShape.h>
 
-#include "collision/gjk_query.h"
-#include "collision/obstacle_set.h"
-#include "collision/scene_obstacles.h"
+#include "collision/internal/gjk_query.h"
+#include "collision/internal/obstacle_set.h"
+#include "collision/internal/scene_obstacles.h"
 
 extern btScalar gGjkEpaPenetrationTolerance;  // defined in BulletCollision, declared nowhere
 

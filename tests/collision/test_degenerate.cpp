@@ -5,8 +5,8 @@
 // that is checked by moving b with the oracle.
 #include <gtest/gtest.h>
 
-#include "collision/exact_pairs.h"
-#include "collision/gjk_pairs.h"
+#include "collision/internal/exact_pairs.h"
+#include "collision/internal/gjk_pairs.h"
 #include "collision/proximity_layer.h"
 #include "oracle.h"
 #include "test_shapes.h"

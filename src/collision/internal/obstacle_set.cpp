@@ -1,9 +1,9 @@
-#include "collision/obstacle_set.h"
+#include "collision/internal/obstacle_set.h"
 
 #include <stdexcept>
 #include <string>
 
-#include "collision/bullet_types.h"
+#include "collision/internal/bullet_types.h"
 
 namespace filosim {
 namespace {

@@ -1,8 +1,8 @@
-#include "collision/exact_pairs.h"
+#include "collision/internal/exact_pairs.h"
 
 #include <algorithm>
 
-#include "collision/directional_depth.h"
+#include "collision/internal/directional_depth.h"
 #include "geometry/closest_points.h"
 
 namespace filosim {

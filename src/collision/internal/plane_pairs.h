@@ -1,7 +1,7 @@
 #pragma once
 // Our primitives against a plane obstacle, analytically (GJK takes no planes: a plane is not a
 // bounded convex shape). The solid is the half-space behind the plane.
-#include "collision/pair_geometry.h"
+#include "collision/internal/pair_geometry.h"
 
 namespace filosim {
 

@@ -1,4 +1,4 @@
-#include "collision/proximity_component.h"
+#include "collision/internal/proximity_component.h"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "collision/plane_pairs.h"
+#include "collision/internal/plane_pairs.h"
 
 #include <algorithm>
 #include <cmath>

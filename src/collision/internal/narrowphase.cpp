@@ -1,7 +1,7 @@
-#include "collision/narrowphase.h"
+#include "collision/internal/narrowphase.h"
 
-#include "collision/exact_pairs.h"
-#include "collision/gjk_pairs.h"
+#include "collision/internal/exact_pairs.h"
+#include "collision/internal/gjk_pairs.h"
 
 namespace filosim {
 namespace {

@@ -1,4 +1,4 @@
-#include "collision/gjk_query.h"
+#include "collision/internal/gjk_query.h"
 
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>

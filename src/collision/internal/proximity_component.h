@@ -5,12 +5,12 @@
 #include <memory>
 #include <optional>
 
-#include "collision/capsule_chain.h"
 #include "collision/contact.h"
-#include "collision/obstacle_set.h"
-#include "collision/primitive_tree.h"
+#include "collision/internal/capsule_chain.h"
+#include "collision/internal/obstacle_set.h"
+#include "collision/internal/primitive_tree.h"
+#include "collision/internal/surface_component.h"
 #include "collision/proximity_layer.h"
-#include "collision/surface_component.h"
 
 namespace filosim {
 

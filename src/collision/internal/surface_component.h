@@ -2,8 +2,8 @@
 // A cell body as the proximity layer sees it: its boundary triangles over its node positions.
 #include <vector>
 
-#include "collision/pair_geometry.h"
-#include "collision/primitive_tree.h"
+#include "collision/internal/pair_geometry.h"
+#include "collision/internal/primitive_tree.h"
 #include "geometry/surface.h"
 
 namespace filosim {

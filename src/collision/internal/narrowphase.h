@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "collision/broadphase.h"
-#include "collision/gjk_query.h"
+#include "collision/internal/broadphase.h"
+#include "collision/internal/gjk_query.h"
 
 namespace filosim {
 

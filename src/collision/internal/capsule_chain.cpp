@@ -1,4 +1,4 @@
-#include "collision/capsule_chain.h"
+#include "collision/internal/capsule_chain.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,7 +1,7 @@
-#include "collision/scene_obstacles.h"
+#include "collision/internal/scene_obstacles.h"
 
 #include "collision/bullet_file.h"
-#include "collision/bullet_types.h"
+#include "collision/internal/bullet_types.h"
 #include "collision/mesh_file.h"
 
 namespace filosim {

@@ -3,9 +3,9 @@
 // two filters of its self pairs (ARCHITECTURE.md, "Collision").
 #include <vector>
 
-#include "collision/pair_geometry.h"
-#include "collision/primitive_tree.h"
-#include "collision/surface_component.h"
+#include "collision/internal/pair_geometry.h"
+#include "collision/internal/primitive_tree.h"
+#include "collision/internal/surface_component.h"
 
 namespace filosim {
 

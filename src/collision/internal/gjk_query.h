@@ -22,7 +22,7 @@
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 #include <btBulletCollisionCommon.h>
 
-#include "collision/bullet_types.h"
+#include "collision/internal/bullet_types.h"
 
 namespace filosim {
 

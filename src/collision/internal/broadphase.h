@@ -5,7 +5,7 @@
 // against the trees; the chain filters are applied to the leaf pairs found.
 #include <vector>
 
-#include "collision/proximity_component.h"
+#include "collision/internal/proximity_component.h"
 
 namespace filosim {
 

@@ -9,9 +9,9 @@
 
 #include <btBulletCollisionCommon.h>
 
-#include "collision/pair_geometry.h"
-#include "collision/plane_pairs.h"
-#include "collision/primitive_tree.h"
+#include "collision/internal/pair_geometry.h"
+#include "collision/internal/plane_pairs.h"
+#include "collision/internal/primitive_tree.h"
 
 namespace filosim {
 

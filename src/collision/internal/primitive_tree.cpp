@@ -1,4 +1,4 @@
-#include "collision/primitive_tree.h"
+#include "collision/internal/primitive_tree.h"
 
 #include <cstdint>
 

@@ -3,7 +3,7 @@
 // triangle–triangle (body–body, body–mesh obstacle) and capsule–capsule (chain–chain), because
 // Bullet 3.24 keeps its analytic capsule routine file-static and GJK takes no triangle pairs
 // any better than the closed forms.
-#include "collision/pair_geometry.h"
+#include "collision/internal/pair_geometry.h"
 
 namespace filosim {
 

@@ -3,8 +3,8 @@
 // and our primitives against convex obstacles (ARCHITECTURE.md, "Collision").
 #include <optional>
 
-#include "collision/gjk_query.h"
-#include "collision/pair_geometry.h"
+#include "collision/internal/gjk_query.h"
+#include "collision/internal/pair_geometry.h"
 
 namespace filosim {
 

@@ -1,10 +1,10 @@
-#include "collision/gjk_pairs.h"
+#include "collision/internal/gjk_pairs.h"
 
 #include <algorithm>
 
 #include <BulletCollision/CollisionShapes/btTriangleShape.h>
 
-#include "collision/directional_depth.h"
+#include "collision/internal/directional_depth.h"
 #include "geometry/closest_points.h"
 
 namespace filosim {

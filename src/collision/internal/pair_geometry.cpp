@@ -1,4 +1,4 @@
-#include "collision/pair_geometry.h"
+#include "collision/internal/pair_geometry.h"
 
 namespace filosim {
 

@@ -4,7 +4,7 @@
 // sphere (btSphereShape, whose margin is its radius), a triangle mesh from OBJ/STL
 // (btBvhTriangleMeshShape over a btTriangleMesh; coordinates in µm plus `offset`), and the
 // static objects of a .bullet file moved by `offset`.
-#include "collision/obstacle_set.h"
+#include "collision/internal/obstacle_set.h"
 #include "scene/scene.h"
 
 namespace filosim {

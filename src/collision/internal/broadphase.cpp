@@ -1,9 +1,9 @@
-#include "collision/broadphase.h"
+#include "collision/internal/broadphase.h"
 
 #include <algorithm>
 #include <utility>
 
-#include "collision/bullet_types.h"
+#include "collision/internal/bullet_types.h"
 
 namespace filosim {
 namespace {
