@@ -18,3 +18,5 @@ filosim_add_benchmark(bench_tet_cholesky
   SOURCES bench_tet_cholesky.cpp ${PROJECT_SOURCE_DIR}/tests/mechanics/tet_test_meshes.cpp
   LIBS filosim::mechanics ext::tbb)
 target_include_directories(bench_tet_cholesky PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# Proximity detection (issue 6): time per step against the number of primitives, 1k to 100k.
+filosim_add_benchmark(bench_collision SOURCES bench_collision.cpp LIBS filosim::collision)
