@@ -1,0 +1,138 @@
+#include "mechanics/compliance.h"
+
+#include <tbb/parallel_for.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace filosim {
+namespace {
+
+std::vector<Eigen::Index> dof_counts_of(std::span<Component* const> components) {
+  std::vector<Eigen::Index> n(components.size(), 0);
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    if (components[c] != nullptr) n[c] = components[c]->dof_count();
+  }
+  return n;
+}
+
+void throw_if_malformed(std::span<const ConstraintRow> rows, std::span<Component* const> components,
+                        double h) {
+  std::vector<std::string> problems = structural_problems(rows, dof_counts_of(components));
+  if (!(h > 0)) problems.push_back("time step h is not > 0");
+  for (const ConstraintRow& row : rows) {
+    for (const ConstraintEntry& e : row.entries) {
+      if (e.component >= 0 && static_cast<std::size_t>(e.component) < components.size() &&
+          components[e.component] == nullptr) {
+        problems.push_back("a row touches component " + std::to_string(e.component) +
+                           ", which is null");
+      }
+    }
+  }
+  if (problems.empty()) return;
+  std::string message = "Compliance: malformed constraint rows:";
+  for (const std::string& p : problems) message += "\n  " + p;
+  throw std::invalid_argument(message);
+}
+
+}  // namespace
+
+Compliance::Compliance(std::span<const ConstraintRow> rows, std::span<Component* const> components,
+                       double h)
+    : row_count_(static_cast<Eigen::Index>(rows.size())), per_component_(components.size()) {
+  throw_if_malformed(rows, components, h);
+
+  // Which rows touch which component, and where each row sits in that component's H_c.
+  std::vector<std::vector<Eigen::Triplet<double>>> entries(components.size());
+  for (Eigen::Index i = 0; i < row_count_; ++i) {
+    for (const ConstraintEntry& e : rows[i].entries) {
+      std::vector<Eigen::Index>& local = per_component_[e.component].rows;
+      if (local.empty() || local.back() != i) local.push_back(i);
+      entries[e.component].emplace_back(static_cast<int>(local.size() - 1), static_cast<int>(e.dof),
+                                        e.coefficient);
+    }
+  }
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    if (!per_component_[c].rows.empty()) touched_.push_back(static_cast<int>(c));
+  }
+
+  // Each component alone: H_c, X_c = A_c⁻¹ H_cᵀ, W_c = h H_c X_c.
+  std::vector<MatX> blocks(touched_.size());
+  tbb::parallel_for(std::size_t{0}, touched_.size(), [&](std::size_t t) {
+    const int c = touched_[t];
+    PerComponent& pc = per_component_[c];
+    const auto m_c = static_cast<Eigen::Index>(pc.rows.size());
+    const Eigen::Index n_c = components[c]->dof_count();
+    pc.jacobian.resize(m_c, n_c);
+    pc.jacobian.setFromTriplets(entries[c].begin(), entries[c].end());
+    const MatX rhs = MatX(pc.jacobian.transpose());
+    pc.response.resize(n_c, m_c);
+    components[c]->solve(rhs, pc.response);
+    MatX block = h * (pc.jacobian * pc.response);
+    blocks[t] = 0.5 * (block + block.transpose());
+  });
+
+  // Serial sum in component order: the same bits for any thread count.
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (std::size_t t = 0; t < touched_.size(); ++t) {
+    const std::vector<Eigen::Index>& local = per_component_[touched_[t]].rows;
+    const auto m_c = static_cast<Eigen::Index>(local.size());
+    for (Eigen::Index l = 0; l < m_c; ++l) {
+      for (Eigen::Index k = 0; k < m_c; ++k) {
+        triplets.emplace_back(static_cast<int>(local[k]), static_cast<int>(local[l]),
+                              blocks[t](k, l));
+      }
+    }
+  }
+  w_.resize(row_count_, row_count_);
+  w_.setFromTriplets(triplets.begin(), triplets.end());
+}
+
+const Compliance::PerComponent& Compliance::of(int component) const {
+  return per_component_.at(static_cast<std::size_t>(component));
+}
+
+std::span<const Eigen::Index> Compliance::rows_of(int component) const {
+  return of(component).rows;
+}
+
+const SparseRowMatrix& Compliance::jacobian(int component) const { return of(component).jacobian; }
+
+const MatX& Compliance::response(int component) const { return of(component).response; }
+
+VecX Compliance::local_impulse(const PerComponent& pc,
+                               const Eigen::Ref<const VecX>& impulse) const {
+  if (impulse.size() != row_count_) {
+    throw std::invalid_argument("Compliance: impulse has " + std::to_string(impulse.size()) +
+                                " entries for " + std::to_string(row_count_) + " rows");
+  }
+  VecX local(static_cast<Eigen::Index>(pc.rows.size()));
+  for (std::size_t k = 0; k < pc.rows.size(); ++k) local[k] = impulse[pc.rows[k]];
+  return local;
+}
+
+VecX Compliance::generalized_impulse(int component, const Eigen::Ref<const VecX>& impulse) const {
+  const PerComponent& pc = of(component);
+  if (pc.rows.empty()) return VecX();
+  return pc.jacobian.transpose() * local_impulse(pc, impulse);
+}
+
+VecX Compliance::velocity_change(int component, const Eigen::Ref<const VecX>& impulse) const {
+  const PerComponent& pc = of(component);
+  if (pc.rows.empty()) return VecX();
+  return pc.response * local_impulse(pc, impulse);
+}
+
+void Compliance::apply_correction(const Eigen::Ref<const VecX>& impulse,
+                                  std::span<Component* const> components) const {
+  if (components.size() != per_component_.size()) {
+    throw std::invalid_argument("Compliance::apply_correction: not the constructor's components");
+  }
+  const VecX lambda = impulse;  // one copy shared read-only by the parallel tasks
+  tbb::parallel_for(std::size_t{0}, touched_.size(), [&](std::size_t t) {
+    const int c = touched_[t];
+    components[c]->apply_impulse(generalized_impulse(c, lambda));
+  });
+}
+
+}  // namespace filosim

@@ -1,0 +1,81 @@
+#pragma once
+// The compliance of the constraint rows, W = h Σ_c H_c A_c⁻¹ H_cᵀ (paper eq. 4; ARCHITECTURE.md,
+// "Response"), and the correction that an impulse λ causes.
+//
+// For every component c that some row touches: H_c (m_c × n_c, sparse, the rows touching c in
+// ascending order), X_c = A_c⁻¹ H_cᵀ (n_c × m_c, dense, m_c solves with c's own factorisation)
+// and its block W_c = h H_c X_c. W is the sum of the W_c scattered to the global rows, so two
+// rows couple only when they share a component. Components are processed in parallel
+// (oneTBB); W is summed serially in component order, so its bits do not depend on the thread
+// count.
+//
+// The correction of component c is Δv_c = A_c⁻¹ H_cᵀ λ_c = X_c λ_c. Two ways are offered and
+// both are exact up to roundoff:
+//  - apply_correction(): Component::apply_impulse(H_cᵀ λ_c), one more back-substitution per
+//    component (~2 nnz(L) flops for a body, O(36 n) for a beam chain). This is the only way the
+//    Component interface can move a component (rotations advance through its exponential map).
+//  - velocity_change(): X_c λ_c, 2 n_c m_c flops and no solve. It is cheaper when m_c is small
+//    against the factor's fill per DoF, and it is the very X_c that built W, so h H_c Δv_c equals
+//    (W λ)_c to roundoff. Using it to move a component needs a Component method that applies a
+//    given Δv (not in component.h today).
+#include <span>
+#include <vector>
+
+#include <Eigen/SparseCore>
+
+#include "common/types.h"
+#include "mechanics/component.h"
+#include "mechanics/constraint_row.h"
+
+namespace filosim {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;                      ///< column major
+using SparseRowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;  ///< row major
+
+class Compliance {
+ public:
+  /// Builds H_c, X_c and W for `rows` at this step's factorisations (each component's
+  /// free_motion() has run). `components[i]` is the component that entries with component = i
+  /// refer to; components no row touches are not solved. h: time step [s], > 0.
+  /// Throws std::invalid_argument if the rows are malformed (structural_problems()).
+  Compliance(std::span<const ConstraintRow> rows, std::span<Component* const> components, double h);
+
+  Eigen::Index row_count() const { return row_count_; }
+  /// W, row_count × row_count, symmetric positive semidefinite, both triangles stored
+  /// [row unit per (pN·s)]: δ = δ_free + W λ.
+  const SparseMatrix& matrix() const { return w_; }
+
+  /// The components that at least one row touches, ascending.
+  const std::vector<int>& touched_components() const { return touched_; }
+  /// The global indices of the rows touching component c, ascending (empty if none).
+  std::span<const Eigen::Index> rows_of(int component) const;
+  /// H_c: rows_of(c).size() × dof_count of c.
+  const SparseRowMatrix& jacobian(int component) const;
+  /// X_c = A_c⁻¹ H_cᵀ: dof_count × rows_of(c).size().
+  const MatX& response(int component) const;
+
+  /// g_c = H_cᵀ λ_c, the generalised impulse on component c; λ has row_count entries [pN·s].
+  VecX generalized_impulse(int component, const Eigen::Ref<const VecX>& impulse) const;
+  /// Δv_c = X_c λ_c, the velocity correction of component c, without a solve.
+  VecX velocity_change(int component, const Eigen::Ref<const VecX>& impulse) const;
+  /// Applies Δv_c = A_c⁻¹ H_cᵀ λ_c to every touched component through apply_impulse(), in
+  /// parallel (each component alone). `components` is the list given to the constructor.
+  void apply_correction(const Eigen::Ref<const VecX>& impulse,
+                        std::span<Component* const> components) const;
+
+ private:
+  struct PerComponent {
+    std::vector<Eigen::Index> rows;  ///< global row indices, ascending
+    SparseRowMatrix jacobian;        ///< H_c
+    MatX response;                   ///< X_c
+  };
+  const PerComponent& of(int component) const;
+  VecX local_impulse(const PerComponent& pc, const Eigen::Ref<const VecX>& impulse) const;
+
+  Eigen::Index row_count_ = 0;
+  std::vector<PerComponent> per_component_;  ///< indexed by component; empty when untouched
+  std::vector<int> touched_;
+  SparseMatrix w_;
+};
+
+}  // namespace filosim

@@ -1,0 +1,54 @@
+#pragma once
+// Proof that a step's LCP (lcp_problem.h) cannot be solved (ARCHITECTURE.md, "Response": cores
+// driven into each other, a filopodium trapped).
+//
+// Take any direction d with d ≥ 0 on the contact rows and write r = W d. For every λ,
+//     dᵀδ = qᵀd + rᵀλ,
+// while a λ that meets the stopping rule (every row's residual ≤ τ, row_residual()) has
+// dᵀδ ≥ −τ ‖S⁻¹d‖₁ (S = diag(residual scale)), because d_i δ_i ≥ −|d_i| τ / s_i row by row. With
+// |rᵀλ| ≤ ‖S r‖₁ max_i |λ_i|/s_i this gives
+//     max_i |λ_i| / s_i  ≥  (−qᵀd − τ ‖S⁻¹d‖₁) / ‖S r‖₁,
+// a lower bound on the impulse [pN·s, force × h] that some row would need. When W d = 0 it is
+// infinite: no λ at all meets the rule, and the rows would be violated by at least
+// −qᵀd / ‖S⁻¹d‖₁ [µm]. The rows where d is not small are the ones involved (hence the
+// components and cells to name).
+//
+// "W d = 0" is judged scale-free: with D = diag(W)^(−1/2) (W̃ = D W D has unit diagonal), the
+// null measure ν = ‖D r‖₂ / ‖D⁻¹ d‖₂ is the Rayleigh-like ratio of W̃ along d; ν ≤
+// singular_tolerance counts as singular. Candidate directions come from the solver (pgs.h):
+// the growth of λ over a window of sweeps, and the null vectors of equality blocks.
+#include <limits>
+#include <vector>
+
+#include "common/types.h"
+#include "mechanics/lcp_problem.h"
+
+namespace filosim {
+
+struct CertificateSettings {
+  double threshold_um = 0;  ///< the stopping rule's τ = tolerance × contact_distance [µm]
+  /// ν at or below which W counts as singular along d (W̃ has unit diagonal; roundoff ~1e-16).
+  double singular_tolerance = 1e-10;
+  /// Impulses above this per row (|λ_i| / s_i) [pN·s] count as unattainable; +∞: only a
+  /// singular W proves infeasibility.
+  double impulse_limit = std::numeric_limits<double>::infinity();
+};
+
+struct InfeasibilityCertificate {
+  bool proves_infeasible = false;
+  VecX direction;                  ///< d, ≥ 0 on contact rows, qᵀd < 0
+  double null_measure = 0;         ///< ν, see above (0: W d = 0 exactly)
+  double impulse_lower_bound = 0;  ///< max_i |λ_i|/s_i ≥ this for any λ meeting the rule [pN·s]
+  double unavoidable_residual_um = 0;  ///< −qᵀd / ‖S⁻¹d‖₁: the violation left if W d = 0 [µm]
+  std::vector<Eigen::Index> rows;  ///< rows where |d_i|/s_i ≥ 1e-3 of its largest, ascending
+};
+
+/// Evaluates the candidate direction d (projected to d ≥ 0 on contacts; its sign is flipped
+/// first if that makes qᵀd negative and d has no contact part). Returns a certificate with
+/// proves_infeasible = false when d shows nothing (qᵀd ≥ 0 after projection, or the demand
+/// −qᵀd does not exceed what the tolerance forgives).
+InfeasibilityCertificate evaluate_certificate(const LcpProblem& problem,
+                                              const Eigen::Ref<const VecX>& direction,
+                                              const CertificateSettings& settings);
+
+}  // namespace filosim

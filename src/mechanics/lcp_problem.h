@@ -1,0 +1,53 @@
+#pragma once
+// The mixed linear complementarity problem of one step (paper eq. 4; ARCHITECTURE.md,
+// "Response"):
+//
+//     δ = q + W λ,   equality rows: δ = 0 (λ free),   contact rows: δ ≥ 0 ⊥ λ ≥ 0,
+//
+// with W symmetric positive semidefinite and q = δ_free. It is the optimality condition of the
+// convex quadratic program min ½ λᵀWλ + qᵀλ subject to λ ≥ 0 on the contact rows, so δ = q + Wλ
+// is the same for every solution even where λ is not unique (redundant rows), and a solution
+// exists unless some direction d (d ≥ 0 on contacts) has W d = 0 and qᵀd < 0 (an infeasible
+// step).
+#include <span>
+#include <vector>
+
+#include <Eigen/SparseCore>
+
+#include "common/types.h"
+#include "mechanics/constraint_row.h"
+
+namespace filosim {
+
+struct LcpProblem {
+  /// W: m × m, symmetric positive semidefinite, both triangles stored [row unit per impulse].
+  Eigen::SparseMatrix<double> compliance;
+  VecX free_violation;                ///< q = δ_free, m entries [row unit]
+  std::vector<ConstraintKind> kinds;  ///< m entries
+  std::vector<int> blocks;            ///< m entries: equality block id, or -1
+  VecX residual_scale;                ///< m entries [µm per row unit], > 0
+
+  Eigen::Index size() const { return free_violation.size(); }
+};
+
+/// The problem of `rows` with their compliance W (Compliance::matrix()).
+LcpProblem make_lcp_problem(std::span<const ConstraintRow> rows,
+                            const Eigen::SparseMatrix<double>& compliance);
+
+/// δ = q + W λ [row unit].
+VecX violations(const LcpProblem& problem, const Eigen::Ref<const VecX>& impulse);
+
+/// The largest row_residual() over the rows [µm] and the row where it is; NaN (and that row)
+/// as soon as one row's residual is not a number. Row -1 for an empty problem.
+struct WorstResidual {
+  double residual = 0;
+  Eigen::Index row = -1;
+};
+WorstResidual worst_residual(const LcpProblem& problem, const Eigen::Ref<const VecX>& violation,
+                             const Eigen::Ref<const VecX>& impulse);
+
+/// The rows of the problem whose W entries, q, residual scale or given λ are not finite.
+std::vector<Eigen::Index> non_finite_rows(const LcpProblem& problem,
+                                          const Eigen::Ref<const VecX>& impulse);
+
+}  // namespace filosim

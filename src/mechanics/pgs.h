@@ -1,0 +1,70 @@
+#pragma once
+// Projected Gauss–Seidel on the step's mixed LCP (lcp_problem.h; paper Sect. 2.3 after eq. 4;
+// ARCHITECTURE.md, "Response").
+//
+// One sweep visits the rows in order; the rows of an equality block (the 3 or 6 rows of a root)
+// are one unit, updated together by the pseudo-inverse of their diagonal block of W, a contact
+// row is updated alone and projected to λ ≥ 0. δ = q + Wλ is kept current column by column
+// and recomputed exactly every check_interval sweeps and before convergence is declared.
+//
+// Scale: W's diagonal spans many orders at cell scale (ARCHITECTURE.md, "Scale warning").
+// Gauss–Seidel iterates are invariant under a diagonal rescaling of the rows (λ_i ← λ_i/s_i,
+// W ← S W S), so the sweep itself is unaffected; what is not invariant is every threshold, and
+// those are taken in the scaled space where W̃ = D W D has unit diagonal (D = diag(W)^(−1/2)):
+// the rank of a block's pseudo-inverse and the singularity of an infeasibility certificate.
+//
+// Stops when every row's residual (row_residual()) is ≤ tolerance × contact_distance, when a
+// certificate (lcp_certificate.h) proves that no λ can meet that rule, at max_iterations, or when
+// a number is not finite. The λ left in `impulse` is the last iterate in every case.
+#include <limits>
+#include <vector>
+
+#include "common/types.h"
+#include "mechanics/lcp_certificate.h"
+#include "mechanics/lcp_problem.h"
+
+namespace filosim {
+
+struct PgsSettings {
+  double tolerance = 1e-6;            ///< solver.tolerance, dimensionless, > 0
+  double contact_distance_um = 0.01;  ///< solver.contact_distance [µm], > 0
+  int max_iterations = 1000;          ///< solver.max_iterations: sweep limit, >= 0
+  double relaxation = 1.0;            ///< over-relaxation ω of each update, in (0, 2)
+  int check_interval = 10;            ///< sweeps between infeasibility checks and exact δ, >= 1
+  double singular_tolerance = 1e-10;  ///< see CertificateSettings; also a block's rank cut
+  /// See CertificateSettings [pN·s]; +∞: only a singular W proves infeasibility.
+  double impulse_limit = std::numeric_limits<double>::infinity();
+
+  double threshold_um() const { return tolerance * contact_distance_um; }
+};
+
+enum class PgsOutcome {
+  converged,       ///< every row's residual ≤ threshold
+  max_iterations,  ///< stopped at the sweep limit, not converged (counted, reported)
+  infeasible,      ///< a certificate proves that no λ meets the rule (rows named)
+  not_finite,      ///< NaN or Inf in W, δ_free, the residual scales or λ (rows named)
+};
+
+const char* to_string(PgsOutcome o);
+
+struct PgsResult {
+  PgsOutcome outcome = PgsOutcome::max_iterations;
+  int iterations = 0;              ///< sweeps done
+  double initial_residual_um = 0;  ///< the worst row residual at the starting λ [µm]
+  double residual_um = 0;          ///< the worst row residual at exit, δ recomputed exactly [µm]
+  Eigen::Index worst_row = -1;     ///< where residual_um is; -1 for an empty problem
+  /// infeasible: the certificate's rows; not_finite: the rows with a non-finite number.
+  std::vector<Eigen::Index> involved_rows;
+  /// The last certificate evaluated (for infeasible, the proof; for max_iterations, the best
+  /// evidence: its impulse_lower_bound says how large λ would have to become).
+  InfeasibilityCertificate certificate;
+
+  bool converged() const { return outcome == PgsOutcome::converged; }
+};
+
+/// Solves `problem` starting from `impulse` (m entries: the warm start, e.g. the last step's λ
+/// of persisting rows and 0 elsewhere; contact entries below 0 are raised to 0; an empty vector
+/// starts from 0). On return `impulse` holds the last iterate.
+PgsResult solve_pgs(const LcpProblem& problem, const PgsSettings& settings, VecX& impulse);
+
+}  // namespace filosim

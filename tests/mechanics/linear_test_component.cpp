@@ -1,0 +1,60 @@
+#include "linear_test_component.h"
+
+#include <stdexcept>
+
+namespace filosim::test {
+
+LinearTestComponent::LinearTestComponent(VecX mass, MatX stiffness, double rayleigh_mass,
+                                         double rayleigh_stiffness)
+    : mass_(std::move(mass)),
+      stiffness_(std::move(stiffness)),
+      rayleigh_mass_(rayleigh_mass),
+      rayleigh_stiffness_(rayleigh_stiffness),
+      external_force_(VecX::Zero(mass_.size())),
+      x_(VecX::Zero(mass_.size())),
+      v_(VecX::Zero(mass_.size())) {}
+
+StepStatus LinearTestComponent::free_motion(double h) {
+  h_ = h;
+  const MatX m = mass_.asDiagonal();
+  const MatX d = rayleigh_mass_ * m + rayleigh_stiffness_ * stiffness_;
+  a_ = m + h * d + h * h * stiffness_;
+  factor_.compute(a_);
+  if (factor_.info() != Eigen::Success) return StepStatus::not_positive_definite;
+  const VecX b = h * (external_force_ - stiffness_ * x_ - d * v_ - h * (stiffness_ * v_));
+  const VecX dv = factor_.solve(b);
+  if (!dv.allFinite()) return StepStatus::not_finite;
+  v_ += dv;
+  x_ += h * v_;
+  return StepStatus::ok;
+}
+
+void LinearTestComponent::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const {
+  ++solve_calls_;
+  out = factor_.solve(rhs);
+}
+
+void LinearTestComponent::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) {
+  if (generalized_impulse.size() != dof_count()) {
+    throw std::invalid_argument("LinearTestComponent::apply_impulse: wrong size");
+  }
+  const VecX dv = factor_.solve(generalized_impulse);
+  v_ += dv;
+  x_ += h_ * dv;
+}
+
+double LinearTestComponent::kinetic_energy() const { return 0.5 * v_.dot(mass_.asDiagonal() * v_); }
+
+double LinearTestComponent::elastic_energy() const { return 0.5 * x_.dot(stiffness_ * x_); }
+
+LinearTestComponent random_component(RandomStream& random, Eigen::Index n, double stiffness) {
+  VecX mass(n);
+  MatX b(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    mass[i] = random.uniform(0.5, 2.0);
+    for (Eigen::Index j = 0; j < n; ++j) b(i, j) = random.normal();
+  }
+  return LinearTestComponent(mass, stiffness * b * b.transpose());
+}
+
+}  // namespace filosim::test
