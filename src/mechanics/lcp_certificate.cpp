@@ -12,21 +12,21 @@ bool has_contact_part(const LcpProblem& p, const VecX& d) {
   return false;
 }
 
-// ν = ‖D W d‖₂ / ‖D⁻¹ d‖₂ over the rows with W_ii > 0; rows without compliance are exactly
-// rigid and do not enter the scale.
-double null_measure(const LcpProblem& p, const VecX& d, const VecX& r) {
-  const VecX diag = p.compliance.diagonal();
-  double num = 0, den = 0;
-  for (Eigen::Index i = 0; i < p.size(); ++i) {
-    if (diag[i] > 0) {
-      num += r[i] * r[i] / diag[i];
-      den += d[i] * d[i] * diag[i];
-    } else if (r[i] != 0) {
-      return std::numeric_limits<double>::infinity();
+// ρ = max_i |r_i| / (|W| |d|)_i over the rows that d reaches; 0 when it reaches none.
+double cancellation(const LcpProblem& p, const VecX& d, const VecX& r) {
+  VecX terms = VecX::Zero(p.size());
+  const Eigen::SparseMatrix<double>& w = p.compliance;
+  for (Eigen::Index j = 0; j < w.outerSize(); ++j) {
+    if (d[j] == 0) continue;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(w, j); it; ++it) {
+      terms[it.row()] += std::abs(it.value() * d[j]);
     }
   }
-  if (num == 0) return 0;
-  return den > 0 ? std::sqrt(num / den) : std::numeric_limits<double>::infinity();
+  double worst = 0;
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    if (terms[i] > 0) worst = std::max(worst, std::abs(r[i]) / terms[i]);
+  }
+  return worst;
 }
 
 }  // namespace
@@ -46,7 +46,7 @@ InfeasibilityCertificate evaluate_certificate(const LcpProblem& problem,
   if (!(q_d < 0) || !(scaled_l1 > 0)) return cert;
 
   const VecX r = problem.compliance * d;
-  cert.null_measure = null_measure(problem, d, r);
+  cert.cancellation = cancellation(problem, d, r);
   cert.unavoidable_residual_um = -q_d / scaled_l1;
   const double demand = -q_d - settings.threshold_um * scaled_l1;
   const double r_l1 = (r.array().abs() * problem.residual_scale.array()).sum();
@@ -56,7 +56,7 @@ InfeasibilityCertificate evaluate_certificate(const LcpProblem& problem,
   for (Eigen::Index i = 0; i < problem.size(); ++i) {
     if (std::abs(d[i]) / problem.residual_scale[i] >= 1e-3 * largest) cert.rows.push_back(i);
   }
-  cert.proves_infeasible = demand > 0 && (cert.null_measure <= settings.singular_tolerance ||
+  cert.proves_infeasible = demand > 0 && (cert.cancellation <= settings.null_tolerance ||
                                           cert.impulse_lower_bound > settings.impulse_limit);
   return cert;
 }

@@ -13,10 +13,14 @@
 // −qᵀd / ‖S⁻¹d‖₁ [µm]. The rows where d is not small are the ones involved (hence the
 // components and cells to name).
 //
-// "W d = 0" is judged scale-free: with D = diag(W)^(−1/2) (W̃ = D W D has unit diagonal), the
-// null measure ν = ‖D r‖₂ / ‖D⁻¹ d‖₂ is the Rayleigh-like ratio of W̃ along d; ν ≤
-// singular_tolerance counts as singular. Candidate directions come from the solver (pgs.h):
-// the growth of λ over a window of sweeps, and the null vectors of equality blocks.
+// "W d = 0" is judged against roundoff, row by row: the cancellation
+//     ρ = max_i |(W d)_i| / (|W| |d|)_i
+// is 0 for an exact null direction, about machine epsilon for one computed in floating point,
+// and 1 where nothing cancels; it is invariant under a diagonal rescaling of the rows. A
+// tolerance on ρ rather than on an eigenvalue of the scaled W matters at cell scale: there W
+// legitimately spans many orders (a soft rigid mode next to elastic ones), and a direction that
+// sees only the elastic part is small, not null. Candidate directions come from the solver
+// (pgs.h): the growth of λ over a window of sweeps, and the null vectors of equality blocks.
 #include <limits>
 #include <vector>
 
@@ -27,17 +31,17 @@ namespace filosim {
 
 struct CertificateSettings {
   double threshold_um = 0;  ///< the stopping rule's τ = tolerance × contact_distance [µm]
-  /// ν at or below which W counts as singular along d (W̃ has unit diagonal; roundoff ~1e-16).
-  double singular_tolerance = 1e-10;
+  /// ρ at or below which W d counts as zero (roundoff: ~1e-16 × the terms summed).
+  double null_tolerance = 1e-12;
   /// Impulses above this per row (|λ_i| / s_i) [pN·s] count as unattainable; +∞: only a
-  /// singular W proves infeasibility.
+  /// W d = 0 proves infeasibility.
   double impulse_limit = std::numeric_limits<double>::infinity();
 };
 
 struct InfeasibilityCertificate {
   bool proves_infeasible = false;
   VecX direction;                  ///< d, ≥ 0 on contact rows, qᵀd < 0
-  double null_measure = 0;         ///< ν, see above (0: W d = 0 exactly)
+  double cancellation = 1;         ///< ρ, see above (0: W d = 0 exactly)
   double impulse_lower_bound = 0;  ///< max_i |λ_i|/s_i ≥ this for any λ meeting the rule [pN·s]
   double unavoidable_residual_um = 0;  ///< −qᵀd / ‖S⁻¹d‖₁: the violation left if W d = 0 [µm]
   std::vector<Eigen::Index> rows;  ///< rows where |d_i|/s_i ≥ 1e-3 of its largest, ascending

@@ -1,6 +1,8 @@
 #include "mechanics/lcp_problem.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace filosim {
@@ -38,6 +40,25 @@ WorstResidual worst_residual(const LcpProblem& problem, const Eigen::Ref<const V
         row_residual(problem.kinds[i], violation[i], impulse[i], problem.residual_scale[i]);
     if (std::isnan(r)) return {r, i};
     if (worst.row < 0 || r > worst.residual) worst = {r, i};
+  }
+  return worst;
+}
+
+double violation_roundoff_um(const LcpProblem& problem, const Eigen::Ref<const VecX>& impulse) {
+  const Eigen::Index m = problem.size();
+  VecX terms = problem.free_violation.cwiseAbs();
+  VecX count = VecX::Ones(m);
+  const Eigen::SparseMatrix<double>& w = problem.compliance;
+  for (Eigen::Index j = 0; j < w.outerSize(); ++j) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(w, j); it; ++it) {
+      terms[it.row()] += std::abs(it.value() * impulse[j]);
+      count[it.row()] += 1;
+    }
+  }
+  const double eps = std::numeric_limits<double>::epsilon();
+  double worst = 0;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    worst = std::max(worst, eps * (count[i] + 1) * terms[i] * problem.residual_scale[i]);
   }
   return worst;
 }

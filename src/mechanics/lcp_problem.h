@@ -46,6 +46,11 @@ struct WorstResidual {
 WorstResidual worst_residual(const LcpProblem& problem, const Eigen::Ref<const VecX>& violation,
                              const Eigen::Ref<const VecX>& impulse);
 
+/// An upper bound on the rounding error of the worst row's δ = q + Wλ as computed in double
+/// precision [µm]: max_i ε (n_i + 1) (|q_i| + Σ_j |W_ij λ_j|) s_i, n_i the terms of row i. A λ
+/// whose residual is not larger than this certifies nothing (huge impulses that cancel).
+double violation_roundoff_um(const LcpProblem& problem, const Eigen::Ref<const VecX>& impulse);
+
 /// The rows of the problem whose W entries, q, residual scale or given λ are not finite.
 std::vector<Eigen::Index> non_finite_rows(const LcpProblem& problem,
                                           const Eigen::Ref<const VecX>& impulse);

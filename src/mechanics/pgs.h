@@ -10,8 +10,13 @@
 // Scale: W's diagonal spans many orders at cell scale (ARCHITECTURE.md, "Scale warning").
 // Gauss–Seidel iterates are invariant under a diagonal rescaling of the rows (λ_i ← λ_i/s_i,
 // W ← S W S), so the sweep itself is unaffected; what is not invariant is every threshold, and
-// those are taken in the scaled space where W̃ = D W D has unit diagonal (D = diag(W)^(−1/2)):
-// the rank of a block's pseudo-inverse and the singularity of an infeasibility certificate.
+// those are scale-free: the rank of a block's pseudo-inverse is cut in the scaled space where
+// W̃ = D W D has unit diagonal (D = diag(W)^(−1/2)), and an infeasibility certificate judges
+// W d = 0 row by row against the terms summed (lcp_certificate.h).
+//
+// Every subspace_interval sweeps, a subspace-minimisation step (pgs_subspace.h) solves the rows
+// the sweeps have made active as equations, which takes the solver through the conditioning
+// that stalls Gauss–Seidel alone (soft modes held only by a small mass).
 //
 // Stops when every row's residual (row_residual()) is ≤ tolerance × contact_distance, when a
 // certificate (lcp_certificate.h) proves that no λ can meet that rule, at max_iterations, or when
@@ -31,8 +36,13 @@ struct PgsSettings {
   int max_iterations = 1000;          ///< solver.max_iterations: sweep limit, >= 0
   double relaxation = 1.0;            ///< over-relaxation ω of each update, in (0, 2)
   int check_interval = 10;            ///< sweeps between infeasibility checks and exact δ, >= 1
-  double singular_tolerance = 1e-10;  ///< see CertificateSettings; also a block's rank cut
-  /// See CertificateSettings [pN·s]; +∞: only a singular W proves infeasibility.
+  /// Sweeps between subspace-minimisation steps (pgs_subspace.h), >= 0; 0: plain PGS.
+  int subspace_interval = 5;
+  double null_tolerance = 1e-12;  ///< see CertificateSettings
+  /// Eigenvalues of a scaled equality block (unit diagonal) at or below this are its null
+  /// space: dropped from its pseudo-inverse and tested as infeasibility certificates.
+  double block_rank_tolerance = 1e-12;
+  /// See CertificateSettings [pN·s]; +∞: only W d = 0 proves infeasibility.
   double impulse_limit = std::numeric_limits<double>::infinity();
 
   double threshold_um() const { return tolerance * contact_distance_um; }
@@ -50,9 +60,15 @@ const char* to_string(PgsOutcome o);
 struct PgsResult {
   PgsOutcome outcome = PgsOutcome::max_iterations;
   int iterations = 0;              ///< sweeps done
+  int subspace_steps = 0;          ///< subspace-minimisation steps accepted
+  int subspace_iterations = 0;     ///< their conjugate-gradient iterations (each ≈ one sweep)
   double initial_residual_um = 0;  ///< the worst row residual at the starting λ [µm]
   double residual_um = 0;          ///< the worst row residual at exit, δ recomputed exactly [µm]
-  Eigen::Index worst_row = -1;     ///< where residual_um is; -1 for an empty problem
+  /// The rounding error that residual_um may carry (violation_roundoff_um()) [µm]: convergence
+  /// needs residual + roundoff ≤ threshold, so a residual of 0 with a roundoff above the
+  /// threshold (impulses that cancel) is not a solution.
+  double roundoff_um = 0;
+  Eigen::Index worst_row = -1;  ///< where residual_um is; -1 for an empty problem
   /// infeasible: the certificate's rows; not_finite: the rows with a non-finite number.
   std::vector<Eigen::Index> involved_rows;
   /// The last certificate evaluated (for infeasible, the proof; for max_iterations, the best

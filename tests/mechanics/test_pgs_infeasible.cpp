@@ -148,9 +148,10 @@ TEST(PgsInfeasible, RedundantEqualityRowsThatDisagree) {
 }
 
 // Walls that do give (stiff springs) make the squeeze feasible but need an impulse of order
-// deficit / compliance of the walls; Gauss–Seidel crawls (correlation of the two rows ≈ 1).
-// Without a limit that is reported as non-convergence with the certificate's lower bound on the
-// impulse; with an impulse limit below the bound it is reported as infeasible.
+// deficit / compliance of the walls, and Gauss–Seidel alone crawls (the two rows' correlation is
+// 1 − 1e-6). Plain PGS reports that as non-convergence with the certificate's lower bound on the
+// impulse, and as infeasible given an impulse limit below that bound; with subspace steps (the
+// default) it is solved.
 TEST(PgsInfeasible, ImpulseLimitTurnsAHopelessSqueezeIntoAReport) {
   Line line({50.0, 5e7, 5e7});  // bead, left wall, right wall
   line.contact(1, 0, 0.0075);
@@ -160,23 +161,31 @@ TEST(PgsInfeasible, ImpulseLimitTurnsAHopelessSqueezeIntoAReport) {
   ASSERT_TRUE(exact.solvable);
   const double needed = exact.impulse.cwiseAbs().maxCoeff();
 
+  PgsSettings plain = settings();
+  plain.subspace_interval = 0;
   VecX lambda;
-  const PgsResult stalled = solve_pgs(p, settings(), lambda);
+  const PgsResult stalled = solve_pgs(p, plain, lambda);
   EXPECT_EQ(stalled.outcome, PgsOutcome::max_iterations);
   EXPECT_GT(stalled.residual_um, settings().threshold_um());
   EXPECT_GT(stalled.certificate.impulse_lower_bound, 0);
   EXPECT_LE(stalled.certificate.impulse_lower_bound, needed);  // a true lower bound
 
-  PgsSettings limited = settings();
+  PgsSettings limited = plain;
   limited.impulse_limit = 0.5 * stalled.certificate.impulse_lower_bound;
   VecX lambda2;
   const PgsResult flagged = solve_pgs(p, limited, lambda2);
   EXPECT_EQ(flagged.outcome, PgsOutcome::infeasible);
   EXPECT_EQ(flagged.involved_rows, (std::vector<Eigen::Index>{0, 1}));
+
+  VecX lambda3;
+  const PgsResult solved = solve_pgs(p, settings(), lambda3);
+  EXPECT_EQ(solved.outcome, PgsOutcome::converged);
+  EXPECT_NEAR(lambda3.cwiseAbs().maxCoeff(), needed, 1e-9 * needed);
   std::printf(
-      "    squeeze needing λ = %.3g pN·s: %d sweeps without convergence, bound %.3g;"
-      " with a limit: infeasible after %d sweeps\n",
-      needed, stalled.iterations, stalled.certificate.impulse_lower_bound, flagged.iterations);
+      "    squeeze needing λ = %.3g pN·s: plain PGS %d sweeps without convergence, bound"
+      " %.3g, with a limit infeasible after %d; with subspace steps solved in %d\n",
+      needed, stalled.iterations, stalled.certificate.impulse_lower_bound, flagged.iterations,
+      solved.iterations);
 }
 
 // m rows, 2 equality + 6 contacts; d ≥ 0 on the contacts, supported on 3 random rows, is the

@@ -59,7 +59,7 @@ void swing_against_plane(double floor_ratio) {
   std::vector<Component*> components{&chain};
   VecX force = VecX::Zero(3 * n);
   for (int i = 1; i < n; ++i) force[3 * i + 1] = 20;  // pN towards the plane, along the chain
-  force[3 * (n - 1) + 1] = 100;                        // and at the tip
+  force[3 * (n - 1) + 1] = 100;                       // and at the tip
   chain.set_external_force(force);
 
   PgsSettings settings;
@@ -112,14 +112,55 @@ void swing_against_plane(double floor_ratio) {
     }
   }
   EXPECT_GE(pressed_last, 2);  // the chain lies against the plane, not just its tip
-  std::printf("    mass floor %.0e: %d steps, sweeps mean %.1f max %d, %d of %d contacts pressed"
-              " at the end\n",
-              floor_ratio, steps, double(sweeps_sum) / steps, sweeps_max, pressed_last, n - 1);
+  std::printf(
+      "    mass floor %.0e: %d steps, sweeps mean %.1f max %d, %d of %d contacts pressed"
+      " at the end\n",
+      floor_ratio, steps, double(sweeps_sum) / steps, sweeps_max, pressed_last, n - 1);
 }
 
-TEST(PinnedChain, SwingsAgainstAPlaneWithoutStallingThePgs) { swing_against_plane(0.01); }
-TEST(PinnedChain, SwingsAgainstAPlaneWithASmallMassFloor) { swing_against_plane(1e-4); }
-TEST(PinnedChain, SwingsAgainstAPlaneWithPhysicalMass) { swing_against_plane(0); }
+// The project's default floor (solver.min_mass_ratio = 0.01), and floors down to 1e-8, where
+// the hinge mode's compliance is ~1e8 times the bending one's.
+TEST(PinnedChain, SwingsAgainstAPlaneWithTheDefaultMassFloor) { swing_against_plane(0.01); }
+TEST(PinnedChain, SwingsAgainstAPlaneWithAMassFloorOf1e5) { swing_against_plane(1e-5); }
+TEST(PinnedChain, SwingsAgainstAPlaneWithAMassFloorOf1e8) { swing_against_plane(1e-8); }
+
+// Physical masses (no floor, ~1e-10 of h²K): the tip force flings the free chain 3e8 µm in its
+// free motion, and no δ = q + Wλ of that size can be evaluated to τ = 1e-8 µm in double
+// precision. The solver must say so (not converged, not infeasible), never claim success.
+TEST(PinnedChain, WithPhysicalMassTheSolverReportsInsteadOfPretending) {
+  const int n = 11;
+  const double h = 0.01;
+  LinearTestComponent chain = pinned_chain(n, 0.5, h, 0);
+  std::vector<Component*> components{&chain};
+  VecX force = VecX::Zero(3 * n);
+  force[3 * (n - 1) + 1] = 100;
+  chain.set_external_force(force);
+  ASSERT_EQ(chain.free_motion(h), StepStatus::ok);
+  std::vector<ConstraintRow> rows;
+  for (int d = 0; d < 3; ++d) {
+    ConstraintRow row;
+    row.kind = ConstraintKind::equality;
+    row.block = 0;
+    row.entries = {{0, d, 1.0}};
+    row.free_violation = chain.displacement()[d];
+    rows.push_back(row);
+  }
+  ConstraintRow tip;
+  tip.entries = {{0, 3 * (n - 1) + 1, -1.0}};
+  tip.free_violation = 0.05 - chain.displacement()[3 * (n - 1) + 1] - 0.01;
+  rows.push_back(tip);
+  const Compliance compliance(rows, components, h);
+  const LcpProblem problem = make_lcp_problem(rows, compliance.matrix());
+  EXPECT_LT(problem.free_violation[3], -1e6);
+  const PgsSettings settings;
+  VecX lambda;
+  const PgsResult res = solve_pgs(problem, settings, lambda);
+  EXPECT_EQ(res.outcome, PgsOutcome::max_iterations) << to_string(res.outcome);
+  EXPECT_GT(res.roundoff_um, settings.threshold_um());
+  EXPECT_EQ(res.roundoff_um, violation_roundoff_um(problem, lambda));
+  std::printf("    physical mass: δ_free %.1e µm, outcome \"%s\", residual %.1e ± %.1e µm\n",
+              problem.free_violation[3], to_string(res.outcome), res.residual_um, res.roundoff_um);
+}
 
 }  // namespace
 }  // namespace filosim

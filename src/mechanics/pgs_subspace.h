@@ -1,0 +1,36 @@
+#pragma once
+// The subspace-minimisation step of PGS (Silcowitz, Niebe & Erleben, "Projected Gauss–Seidel
+// subspace minimization for interactive rigid body dynamics", GRAPP 2010), used by solve_pgs().
+//
+// Gauss–Seidel finds the active set quickly but converges on it at a rate set by the
+// conditioning of W, which at cell scale can be hopeless (a pinned filopodium's hinge mode next
+// to its bending modes: ARCHITECTURE.md, "Scale warning"). Once the sweeps have settled which
+// rows are active (equalities, and contacts with λ > 0), this step solves those rows as
+// equations, W_AA λ_A = −q_A with the others fixed, by conjugate gradients preconditioned with
+// diag(W) (conjugate gradients resolves a few soft modes in a few iterations, whatever their
+// scale). The solution is taken if it lowers both the problem's quadratic
+// f(λ) = ½ λᵀWλ + qᵀλ and the worst row residual once projected to λ ≥ 0. If it would pull a
+// contact (λ < 0), the step goes only as far as the first contact to let go, which lowers f
+// (W is PSD and the full step minimises f on the subspace); that contact leaves the set and the
+// rows left are solved again, up to four times (a primal active-set step). PGS sweeps lower f
+// too, so the combination never undoes the sweeps' progress; asking for a lower residual before
+// jumping keeps the step from running off along the null direction of an infeasible problem
+// (where f has no minimum and the residual cannot drop), which would bury the growth that proves
+// infeasibility (lcp_certificate.h) under roundoff.
+#include "common/types.h"
+#include "mechanics/lcp_problem.h"
+
+namespace filosim {
+
+struct SubspaceStep {
+  bool accepted = false;  ///< λ changed (and f decreased)
+  int cg_iterations = 0;  ///< conjugate-gradient iterations spent
+};
+
+/// One step from `impulse` with its exact `violation` = q + Wλ; both are updated when the step
+/// is accepted. `threshold_um` is the stopping rule's τ: the solve stops once every active row's
+/// residual is below a tenth of it. At most 2|A| + 10 iterations per solve.
+SubspaceStep subspace_step(const LcpProblem& problem, double threshold_um, VecX& impulse,
+                           VecX& violation);
+
+}  // namespace filosim
