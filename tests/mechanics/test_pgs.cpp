@@ -20,10 +20,16 @@ namespace {
 using test::LcpShape;
 using test::planted_lcp;
 
-PgsSettings settings(int max_iterations = 20000, double tolerance = 1e-6) {
+// The two modes: the default (sweeps with subspace steps) and plain PGS, the paper's method.
+enum class Mode { with_subspace_steps, plain };
+const char* name(Mode m) { return m == Mode::plain ? "plain PGS" : "PGS + subspace"; }
+
+PgsSettings settings(int max_iterations = 20000, double tolerance = 1e-6,
+                     Mode mode = Mode::with_subspace_steps) {
   PgsSettings s;  // the paper's tolerance 1e-6 × contact distance 0.01 µm
   s.max_iterations = max_iterations;
   s.tolerance = tolerance;
+  if (mode == Mode::plain) s.subspace_interval = 0;
   return s;
 }
 
@@ -46,10 +52,10 @@ struct Agreement {
 // Solves `count` planted problems of one shape with PGS and the enumeration, checks both against
 // the planted δ* and the PGS δ against the bound above, and returns the figures.
 Agreement agree_on_random_problems(const LcpShape& shape, int count, std::uint64_t seed,
-                                   bool unique_impulse, double tolerance = 1e-6) {
+                                   bool unique_impulse, Mode mode, double tolerance = 1e-6) {
   RandomStream root(seed);
   Agreement a;
-  const PgsSettings s = settings(20000, tolerance);
+  const PgsSettings s = settings(20000, tolerance, mode);
   for (int n = 0; n < count; ++n) {
     RandomStream r = root.child("problem", static_cast<std::uint64_t>(n));
     const test::PlantedLcp planted = planted_lcp(r, shape);
@@ -78,9 +84,9 @@ Agreement agree_on_random_problems(const LcpShape& shape, int count, std::uint64
     a.iterations_sum += res.iterations;
   }
   std::printf(
-      "    tolerance %.0e: sweeps mean %.1f max %d; max |δ − δ_exact| %.2e µm = %.1f τ;"
+      "    %s, tolerance %.0e: sweeps mean %.1f max %d; max |δ − δ_exact| %.2e µm = %.1f τ;"
       " max λ error %.2e\n",
-      tolerance, a.iterations_sum / count, a.max_iterations, a.worst_delta_error,
+      name(mode), tolerance, a.iterations_sum / count, a.max_iterations, a.worst_delta_error,
       a.worst_delta_error / s.threshold_um(), a.worst_lambda_error);
   return a;
 }
@@ -91,10 +97,12 @@ constexpr double kThreshold = 1e-8;
 TEST(Pgs, RandomContactProblemsAgreeWithEnumeration) {
   LcpShape shape;
   shape.contacts = 8;
-  const Agreement a = agree_on_random_problems(shape, 40, 11, true);
-  // Nonsingular W: δ within a few τ (the factor is W's conditioning; these stay below 10).
-  EXPECT_LE(a.worst_delta_error, 10 * kThreshold);
-  EXPECT_LE(a.worst_lambda_error, 1e-4);
+  for (Mode mode : {Mode::with_subspace_steps, Mode::plain}) {
+    const Agreement a = agree_on_random_problems(shape, 40, 11, true, mode);
+    // Nonsingular W: δ within a few τ (the factor is W's conditioning; these stay below 10).
+    EXPECT_LE(a.worst_delta_error, 10 * kThreshold);
+    EXPECT_LE(a.worst_lambda_error, 1e-4);
+  }
 }
 
 TEST(Pgs, RedundantContactRowsAgreeInViolation) {
@@ -102,20 +110,24 @@ TEST(Pgs, RedundantContactRowsAgreeInViolation) {
   shape.contacts = 8;
   shape.rank = 4;  // W of rank 4 on 8 rows: λ is not unique, δ is
   shape.pressed_fraction = 0.7;
-  // At the paper's tolerance δ is within the bound above (and tens of τ in practice); with the
-  // tolerance 100 times tighter, δ is within the paper's τ of the exact one.
-  agree_on_random_problems(shape, 40, 12, false);
-  const Agreement tight = agree_on_random_problems(shape, 40, 12, false, 1e-8);
-  EXPECT_LE(tight.worst_delta_error, kThreshold);
+  // At the paper's tolerance δ is within the bound above (and tens of τ in practice with plain
+  // PGS); with the tolerance 100 times tighter, δ is within the paper's τ of the exact one.
+  for (Mode mode : {Mode::with_subspace_steps, Mode::plain}) {
+    agree_on_random_problems(shape, 40, 12, false, mode);
+    const Agreement tight = agree_on_random_problems(shape, 40, 12, false, mode, 1e-8);
+    EXPECT_LE(tight.worst_delta_error, kThreshold);
+  }
 }
 
 TEST(Pgs, MixedProblemsWithEqualityBlocksAgreeWithEnumeration) {
   LcpShape shape;
   shape.contacts = 6;
   shape.equality_blocks = {3, 6, 1, 1};
-  const Agreement a = agree_on_random_problems(shape, 40, 13, true);
-  EXPECT_LE(a.worst_delta_error, 10 * kThreshold);
-  EXPECT_LE(a.worst_lambda_error, 1e-4);
+  for (Mode mode : {Mode::with_subspace_steps, Mode::plain}) {
+    const Agreement a = agree_on_random_problems(shape, 40, 13, true, mode);
+    EXPECT_LE(a.worst_delta_error, 10 * kThreshold);
+    EXPECT_LE(a.worst_lambda_error, 1e-4);
+  }
 }
 
 TEST(Pgs, PureEqualitySystemMatchesTheLinearSolve) {
@@ -128,12 +140,15 @@ TEST(Pgs, PureEqualitySystemMatchesTheLinearSolve) {
   const VecX exact = w.ldlt().solve(-planted.problem.free_violation);
   EXPECT_LE((exact - planted.impulse).cwiseAbs().maxCoeff(), 1e-9 * planted.impulse.norm());
 
-  VecX lambda;
-  const PgsResult res = solve_pgs(planted.problem, settings(), lambda);
-  ASSERT_EQ(res.outcome, PgsOutcome::converged);
-  EXPECT_LE(violations(planted.problem, lambda).cwiseAbs().maxCoeff(), 1e-8);
-  EXPECT_LE((lambda - exact).cwiseAbs().maxCoeff(), 1e-4 * exact.cwiseAbs().maxCoeff());
-  std::printf("    13 equality rows in blocks 3+6+1+1+1: %d sweeps\n", res.iterations);
+  for (Mode mode : {Mode::with_subspace_steps, Mode::plain}) {
+    VecX lambda;
+    const PgsResult res = solve_pgs(planted.problem, settings(20000, 1e-6, mode), lambda);
+    ASSERT_EQ(res.outcome, PgsOutcome::converged);
+    EXPECT_LE(violations(planted.problem, lambda).cwiseAbs().maxCoeff(), 1e-8);
+    EXPECT_LE((lambda - exact).cwiseAbs().maxCoeff(), 1e-4 * exact.cwiseAbs().maxCoeff());
+    std::printf("    %s, 13 equality rows in blocks 3+6+1+1+1: %d sweeps\n", name(mode),
+                res.iterations);
+  }
 
   // All rows in one block: the block solve is the exact solve, one sweep.
   test::PlantedLcp one = planted;
@@ -146,37 +161,40 @@ TEST(Pgs, PureEqualitySystemMatchesTheLinearSolve) {
 }
 
 TEST(Pgs, WarmStartReducesSweepsOnARepeatedProblem) {
-  RandomStream r(15);
-  LcpShape shape;
-  shape.contacts = 8;
-  shape.equality_blocks = {3};
-  test::PlantedLcp planted = planted_lcp(r, shape);
-  VecX cold;
-  const PgsResult first = solve_pgs(planted.problem, settings(), cold);
-  ASSERT_EQ(first.outcome, PgsOutcome::converged);
+  for (Mode mode : {Mode::with_subspace_steps, Mode::plain}) {
+    const PgsSettings s = settings(20000, 1e-6, mode);
+    RandomStream r(15);
+    LcpShape shape;
+    shape.contacts = 8;
+    shape.equality_blocks = {3};
+    test::PlantedLcp planted = planted_lcp(r, shape);
+    VecX cold;
+    const PgsResult first = solve_pgs(planted.problem, s, cold);
+    ASSERT_EQ(first.outcome, PgsOutcome::converged);
 
-  // The same problem again: already solved at the start.
-  VecX warm = cold;
-  const PgsResult again = solve_pgs(planted.problem, settings(), warm);
-  EXPECT_EQ(again.outcome, PgsOutcome::converged);
-  EXPECT_EQ(again.iterations, 0);
+    // The same problem again: already solved at the start.
+    VecX warm = cold;
+    const PgsResult again = solve_pgs(planted.problem, s, warm);
+    EXPECT_EQ(again.outcome, PgsOutcome::converged);
+    EXPECT_EQ(again.iterations, 0);
 
-  // The next step's problem: δ_free moved by 1 % of its size.
-  for (Eigen::Index i = 0; i < planted.problem.size(); ++i) {
-    planted.problem.free_violation[i] *= 1 + 0.01 * r.uniform(-1, 1);
+    // The next step's problem: δ_free moved by 1 % of its size.
+    for (Eigen::Index i = 0; i < planted.problem.size(); ++i) {
+      planted.problem.free_violation[i] *= 1 + 0.01 * r.uniform(-1, 1);
+    }
+    VecX from_zero, from_last = cold;
+    const PgsResult cold_next = solve_pgs(planted.problem, s, from_zero);
+    const PgsResult warm_next = solve_pgs(planted.problem, s, from_last);
+    ASSERT_EQ(cold_next.outcome, PgsOutcome::converged);
+    ASSERT_EQ(warm_next.outcome, PgsOutcome::converged);
+    EXPECT_LT(warm_next.iterations, cold_next.iterations);
+    EXPECT_LE((violations(planted.problem, from_zero) - violations(planted.problem, from_last))
+                  .cwiseAbs()
+                  .maxCoeff(),
+              10 * kThreshold);
+    std::printf("    %s: cold %d sweeps, repeated 0, perturbed by 1 %%: cold %d, warm %d\n",
+                name(mode), first.iterations, cold_next.iterations, warm_next.iterations);
   }
-  VecX from_zero, from_last = cold;
-  const PgsResult cold_next = solve_pgs(planted.problem, settings(), from_zero);
-  const PgsResult warm_next = solve_pgs(planted.problem, settings(), from_last);
-  ASSERT_EQ(cold_next.outcome, PgsOutcome::converged);
-  ASSERT_EQ(warm_next.outcome, PgsOutcome::converged);
-  EXPECT_LT(warm_next.iterations, cold_next.iterations);
-  EXPECT_LE((violations(planted.problem, from_zero) - violations(planted.problem, from_last))
-                .cwiseAbs()
-                .maxCoeff(),
-            10 * kThreshold);
-  std::printf("    cold %d sweeps, repeated 0, perturbed by 1 %%: cold %d, warm %d\n",
-              first.iterations, cold_next.iterations, warm_next.iterations);
 }
 
 // Rows of very different compliance: W' = D W D with D² spanning 1e6, q' = D q, and residual
@@ -200,23 +218,26 @@ TEST(Pgs, DiagonalSpanningOneMillionSolvesLikeTheUnscaledProblem) {
   const VecX diag = scaled.compliance.diagonal();
   EXPECT_GE(diag.maxCoeff() / diag.minCoeff(), 1e5);
 
-  VecX lambda, lambda_scaled;
-  const PgsResult plain = solve_pgs(planted.problem, settings(), lambda);
-  const PgsResult res = solve_pgs(scaled, settings(), lambda_scaled);
-  ASSERT_EQ(plain.outcome, PgsOutcome::converged);
-  ASSERT_EQ(res.outcome, PgsOutcome::converged);
-  EXPECT_LE(std::abs(res.iterations - plain.iterations), 1);
-  const VecX delta = d.cwiseInverse().asDiagonal() * violations(scaled, lambda_scaled);
-  EXPECT_LE((delta - planted.violation).cwiseAbs().maxCoeff(), 10 * kThreshold);
-  const ExactLcpSolution exact = solve_lcp_by_enumeration(scaled);
-  ASSERT_TRUE(exact.solvable);
-  EXPECT_LE(((exact.violation - violations(scaled, lambda_scaled)).array() *
-             scaled.residual_scale.array())
-                .abs()
-                .maxCoeff(),
-            10 * kThreshold);
-  std::printf("    diagonal span %.1e: %d sweeps (unscaled %d)\n",
-              diag.maxCoeff() / diag.minCoeff(), res.iterations, plain.iterations);
+  for (Mode mode : {Mode::with_subspace_steps, Mode::plain}) {
+    const PgsSettings s = settings(20000, 1e-6, mode);
+    VecX lambda, lambda_scaled;
+    const PgsResult plain = solve_pgs(planted.problem, s, lambda);
+    const PgsResult res = solve_pgs(scaled, s, lambda_scaled);
+    ASSERT_EQ(plain.outcome, PgsOutcome::converged);
+    ASSERT_EQ(res.outcome, PgsOutcome::converged);
+    EXPECT_LE(std::abs(res.iterations - plain.iterations), 1);
+    const VecX delta = d.cwiseInverse().asDiagonal() * violations(scaled, lambda_scaled);
+    EXPECT_LE((delta - planted.violation).cwiseAbs().maxCoeff(), 10 * kThreshold);
+    const ExactLcpSolution exact = solve_lcp_by_enumeration(scaled);
+    ASSERT_TRUE(exact.solvable);
+    EXPECT_LE(((exact.violation - violations(scaled, lambda_scaled)).array() *
+               scaled.residual_scale.array())
+                  .abs()
+                  .maxCoeff(),
+              10 * kThreshold);
+    std::printf("    %s, diagonal span %.1e: %d sweeps (unscaled %d)\n", name(mode),
+                diag.maxCoeff() / diag.minCoeff(), res.iterations, plain.iterations);
+  }
 }
 
 TEST(Pgs, NonConvergenceIsReportedNotHidden) {
