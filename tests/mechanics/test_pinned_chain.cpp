@@ -5,6 +5,8 @@
 // on the chain's own positions after the correction.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -52,7 +54,7 @@ LinearTestComponent pinned_chain(int n, double length, double h, double floor_ra
   return LinearTestComponent(mass, k);
 }
 
-void swing_against_plane(double floor_ratio) {
+void swing_against_plane(double floor_ratio, int subspace_interval = 5) {
   const int n = 11;
   const double h = 0.01, contact_distance = 0.01, plane_y = 0.05;
   LinearTestComponent chain = pinned_chain(n, 0.5, h, floor_ratio);
@@ -64,6 +66,7 @@ void swing_against_plane(double floor_ratio) {
 
   PgsSettings settings;
   settings.contact_distance_um = contact_distance;
+  settings.subspace_interval = subspace_interval;
   ImpulseMemory memory;
   int sweeps_max = 0, sweeps_sum = 0, steps = 20, pressed_last = 0;
   for (int step = 0; step < steps; ++step) {
@@ -104,23 +107,25 @@ void swing_against_plane(double floor_ratio) {
       EXPECT_LE(x[3 * i + 1], plane_y - contact_distance + settings.threshold_um()) << step;
       pressed_last += lambda[2 + i] > 0;
     }
-    if (step == 0) {
-      const VecX diag = problem.compliance.diagonal();
-      std::printf("    W diagonal spans %.2e (contacts) .. %.2e (root), ratio %.1e\n",
-                  diag.tail(n - 1).maxCoeff(), diag.head(3).minCoeff(),
-                  diag.maxCoeff() / diag.minCoeff());
+    if (step == 0) {  // how badly W is conditioned: the hinge mode against the bending ones
+      const VecX eig = Eigen::SelfAdjointEigenSolver<MatX>(MatX(problem.compliance)).eigenvalues();
+      std::printf("    W eigenvalues %.2e .. %.2e [µm/(pN·s)]\n", eig.minCoeff(), eig.maxCoeff());
     }
   }
   EXPECT_GE(pressed_last, 2);  // the chain lies against the plane, not just its tip
   std::printf(
-      "    mass floor %.0e: %d steps, sweeps mean %.1f max %d, %d of %d contacts pressed"
+      "    %s, mass floor %.0e: %d steps, sweeps mean %.1f max %d, %d of %d contacts pressed"
       " at the end\n",
-      floor_ratio, steps, double(sweeps_sum) / steps, sweeps_max, pressed_last, n - 1);
+      subspace_interval > 0 ? "PGS + subspace" : "plain PGS", floor_ratio, steps,
+      double(sweeps_sum) / steps, sweeps_max, pressed_last, n - 1);
 }
 
 // The project's default floor (solver.min_mass_ratio = 0.01), and floors down to 1e-8, where
 // the hinge mode's compliance is ~1e8 times the bending one's.
 TEST(PinnedChain, SwingsAgainstAPlaneWithTheDefaultMassFloor) { swing_against_plane(0.01); }
+TEST(PinnedChain, SwingsAgainstAPlaneWithTheDefaultMassFloorPlainPgs) {
+  swing_against_plane(0.01, 0);
+}
 TEST(PinnedChain, SwingsAgainstAPlaneWithAMassFloorOf1e5) { swing_against_plane(1e-5); }
 TEST(PinnedChain, SwingsAgainstAPlaneWithAMassFloorOf1e8) { swing_against_plane(1e-8); }
 
