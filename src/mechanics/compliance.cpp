@@ -2,6 +2,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "common/error.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -127,6 +129,9 @@ void Compliance::apply_correction(const Eigen::Ref<const VecX>& impulse,
                                   std::span<Component* const> components) const {
   if (components.size() != per_component_.size()) {
     throw std::invalid_argument("Compliance::apply_correction: not the constructor's components");
+  }
+  if (!impulse.allFinite()) {
+    throw NumericalError("Compliance::apply_correction: the impulse is not finite");
   }
   const VecX lambda = impulse;  // one copy shared read-only by the parallel tasks
   tbb::parallel_for(std::size_t{0}, touched_.size(), [&](std::size_t t) {

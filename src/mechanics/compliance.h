@@ -60,6 +60,7 @@ class Compliance {
   VecX velocity_change(int component, const Eigen::Ref<const VecX>& impulse) const;
   /// Applies Δv_c = A_c⁻¹ H_cᵀ λ_c to every touched component through apply_impulse(), in
   /// parallel (each component alone). `components` is the list given to the constructor.
+  /// Throws NumericalError if λ is not finite (nothing is applied then).
   void apply_correction(const Eigen::Ref<const VecX>& impulse,
                         std::span<Component* const> components) const;
 

@@ -14,13 +14,26 @@
 // W̃ = D W D has unit diagonal (D = diag(W)^(−1/2)), and an infeasibility certificate judges
 // W d = 0 row by row against the terms summed (lcp_certificate.h).
 //
-// Every subspace_interval sweeps, a subspace-minimisation step (pgs_subspace.h) solves the rows
-// the sweeps have made active as equations, which takes the solver through the conditioning
-// that stalls Gauss–Seidel alone (soft modes held only by a small mass).
+// Between sweeps, a subspace-minimisation step (pgs_subspace.h) solves the rows the sweeps have
+// made active as equations, which takes the solver through the conditioning that stalls
+// Gauss–Seidel alone (soft modes held only by a small mass). It is taken as soon as a sweep
+// leaves the set of pressed contacts unchanged, and at least every subspace_interval sweeps; an
+// interval whose step does not halve the best residual doubles. Its conjugate gradients are
+// preconditioned by diag(W), so they too are invariant under the rescaling above.
 //
 // Stops when every row's residual (row_residual()) is ≤ tolerance × contact_distance, when a
 // certificate (lcp_certificate.h) proves that no λ can meet that rule, at max_iterations, or when
 // a number is not finite. The λ left in `impulse` is the last iterate in every case.
+//
+// One step of the constraint layer, as the stepper uses it:
+//     Compliance compliance(rows, components, h);            // W, and X_c per component
+//     LcpProblem problem = make_lcp_problem(rows, compliance.matrix());
+//     VecX lambda = memory.starting_impulse(rows);            // warm start by key
+//     PgsResult result = solve_pgs(problem, settings, lambda);
+//     // report result; if infeasible: components_of(rows, result.involved_rows)
+//     compliance.apply_correction(lambda, components);        // x = x_free + h A⁻¹Hᵀλ
+//     memory.remember(rows, lambda);
+//     VecX after = violations(problem, lambda);               // δ after the correction
 #include <limits>
 #include <vector>
 

@@ -133,8 +133,9 @@ SubspaceStep subspace_step(const LcpProblem& problem, double threshold_um, VecX&
       step.accepted = true;
       break;
     }
-    // Otherwise go towards it until the first pressed contact lets go (f falls all the way,
-    // W being PSD), release that contact, and solve again on the smaller set.
+    // Otherwise go towards it until the first pressed contact lets go (f is convex along the
+    // segment and lower at its end, so it does not rise on the way), release that contact, and
+    // solve again on the smaller set.
     const VecX direction = target - impulse;
     double t = 1;
     for (Eigen::Index i : active) {

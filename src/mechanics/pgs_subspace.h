@@ -10,9 +10,9 @@
 // diag(W) (conjugate gradients resolves a few soft modes in a few iterations, whatever their
 // scale). The solution is taken if it lowers both the problem's quadratic
 // f(λ) = ½ λᵀWλ + qᵀλ and the worst row residual once projected to λ ≥ 0. If it would pull a
-// contact (λ < 0), the step goes only as far as the first contact to let go, which lowers f
-// (W is PSD and the full step minimises f on the subspace); that contact leaves the set and the
-// rows left are solved again, up to four times (a primal active-set step). PGS sweeps lower f
+// contact (λ < 0), the step goes only as far as the first contact to let go, which does not
+// raise f (f is convex along the segment and lower at its end); that contact leaves the set and
+// the rows left are solved again, up to four times (a primal active-set step). PGS sweeps lower f
 // too, so the combination never undoes the sweeps' progress; asking for a lower residual before
 // jumping keeps the step from running off along the null direction of an infeasible problem
 // (where f has no minimum and the residual cannot drop), which would bury the growth that proves

@@ -12,7 +12,10 @@ LinearTestComponent::LinearTestComponent(VecX mass, MatX stiffness, double rayle
       rayleigh_stiffness_(rayleigh_stiffness),
       external_force_(VecX::Zero(mass_.size())),
       x_(VecX::Zero(mass_.size())),
-      v_(VecX::Zero(mass_.size())) {}
+      v_(VecX::Zero(mass_.size())),
+      // Eigen's LLT leaves its status uninitialised until compute(), and copying it then reads
+      // that (UBSan): start from a valid factorisation.
+      factor_(MatX::Identity(mass_.size(), mass_.size())) {}
 
 StepStatus LinearTestComponent::free_motion(double h) {
   h_ = h;

@@ -5,9 +5,11 @@
 #include <tbb/task_arena.h>
 
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <set>
 
+#include "common/error.h"
 #include "linear_test_component.h"
 #include "mechanics/compliance.h"
 #include "mechanics/lcp_problem.h"
@@ -209,6 +211,9 @@ TEST(Compliance, CorrectionSatisfiesTheRowsOnTheComponentsOwnMotion) {
   EXPECT_GE(open, 1);
   compliance.apply_correction(lambda, s.components);
 
+  VecX bad = lambda;
+  bad[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(compliance.apply_correction(bad, s.components), NumericalError);
   const VecX after = row_values();
   EXPECT_TRUE(test::matrices_near(after, violations(problem, lambda), 1e-12));
   for (std::size_t i = 0; i < s.rows.size(); ++i) {
