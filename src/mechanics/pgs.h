@@ -49,7 +49,8 @@ struct PgsSettings {
   int max_iterations = 1000;          ///< solver.max_iterations: sweep limit, >= 0
   double relaxation = 1.0;            ///< over-relaxation ω of each update, in (0, 2)
   int check_interval = 10;            ///< sweeps between infeasibility checks and exact δ, >= 1
-  /// Sweeps between subspace-minimisation steps (pgs_subspace.h), >= 0; 0: plain PGS.
+  /// The most sweeps between subspace-minimisation steps (pgs_subspace.h; doubling while they
+  /// do not halve the residual), >= 0; 0: plain PGS, the paper's method.
   int subspace_interval = 5;
   double null_tolerance = 1e-12;  ///< see CertificateSettings
   /// Eigenvalues of a scaled equality block (unit diagonal) at or below this are its null
