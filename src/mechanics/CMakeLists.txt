@@ -18,6 +18,16 @@ filosim_add_module(mechanics
           beam_section.cpp
           block_tridiagonal.cpp
           rotation.cpp
+          # the constraint layer: rows, compliance, projected Gauss–Seidel
+          compliance.cpp
+          constraint_row.cpp
+          constraint_warm_start.cpp
+          lcp_certificate.cpp
+          lcp_enumeration.cpp
+          lcp_problem.cpp
+          pgs.cpp
+          pgs_subspace.cpp
+          pgs_sweep.cpp
   PUBLIC_DEPS filosim::common filosim::geometry filosim::scene
   # ext::openblas: it must serve CHOLMOD's BLAS calls (extern/openblas.cmake; checked by
   # SparseCholeskyBlas in tests/mechanics).

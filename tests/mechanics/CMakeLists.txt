@@ -20,6 +20,15 @@ filosim_add_test_suite(mechanics
           test_beam_section.cpp
           test_block_tridiagonal.cpp
           test_rotation.cpp
+          linear_test_component.cpp
+          random_lcp.cpp
+          test_compliance.cpp
+          test_constraint_row.cpp
+          test_contact_patch.cpp
+          test_lcp_enumeration.cpp
+          test_pgs.cpp
+          test_pgs_infeasible.cpp
+          test_pinned_chain.cpp
   LIBS filosim::mechanics ext::tbb)
 
 # Fine meshes (tens of seconds).
