@@ -1,3 +1,3 @@
 filosim_add_module(io
-  SOURCES atomic_file.cpp
+  SOURCES atomic_file.cpp vtk_xml.cpp
   PUBLIC_DEPS filosim::common)

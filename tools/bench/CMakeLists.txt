@@ -8,3 +8,5 @@ function(filosim_add_benchmark name)
   set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
   add_dependencies(benchmarks ${name})
 endfunction()
+
+filosim_add_benchmark(bench_meshing SOURCES bench_meshing.cpp LIBS filosim::geometry)

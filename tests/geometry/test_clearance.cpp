@@ -1,0 +1,84 @@
+// Gaps between surfaces and capsule chains against configurations with known distances.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "geometry/clearance.h"
+#include "geometry/clearance_world.h"
+#include "geometry/surface_extraction.h"
+#include "small_meshes.h"
+
+namespace filosim {
+namespace {
+
+Mat3X chain(std::initializer_list<Vec3> points) {
+  Mat3X m(3, static_cast<Eigen::Index>(points.size()));
+  Eigen::Index i = 0;
+  for (const Vec3& p : points) m.col(i++) = p;
+  return m;
+}
+
+TEST(Clearance, BlocksAtAKnownDistance) {
+  const TetMesh a = test::kuhn_block(2, 0.5), b = test::kuhn_block(2, 0.5, Vec3(1.3, 0.2, -0.4));
+  const SurfaceIndex sa(a.rest_positions, extract_surface(a)),
+      sb(b.rest_positions, extract_surface(b));
+  EXPECT_NEAR(surface_gap(sa, sb, 1.0), 0.3, 1e-12);
+  EXPECT_EQ(surface_gap(sa, sb, 0.25), kNoGap);  // beyond the limit
+  const TetMesh c = test::kuhn_block(2, 0.5, Vec3(0.9, 0.2, 0.1));
+  EXPECT_EQ(surface_gap(sa, SurfaceIndex(c.rest_positions, extract_surface(c)), 1.0), 0.0);
+}
+
+TEST(Clearance, CapsuleChainAboveABlock) {
+  const TetMesh a = test::kuhn_block(2, 0.5);
+  const SurfaceIndex s(a.rest_positions, extract_surface(a));
+  // A chain rising from the top face, then running parallel to it at height 0.4.
+  const Mat3X c =
+      chain({Vec3(0.5, 0.5, 1.0), Vec3(0.5, 0.5, 1.4), Vec3(1.5, 0.5, 1.4), Vec3(2.5, 0.5, 1.4)});
+  EXPECT_NEAR(chain_surface_gap(c, 0.15, 1, s, 1.0), 0.4 - 0.15, 1e-12);
+  EXPECT_NEAR(chain_surface_gap(c, 0.15, 0, s, 1.0), -0.15, 1e-12);  // the root segment touches
+  EXPECT_EQ(chain_surface_gap(c, 0.15, 1, s, 0.2), kNoGap);
+}
+
+TEST(Clearance, CrossingChains) {
+  const Mat3X a = chain({Vec3(-1, 0, 0), Vec3(0, 0, 0), Vec3(1, 0, 0)});
+  const Mat3X b = chain({Vec3(0.3, -1, 0.5), Vec3(0.3, 1, 0.5)});
+  EXPECT_NEAR(chain_chain_gap(a, 0.1, b, 0.15, 1.0), 0.5 - 0.25, 1e-12);
+  EXPECT_EQ(chain_chain_gap(a, 0.1, b, 0.15, 0.2), kNoGap);
+}
+
+TEST(Clearance, ChainCurlingOntoItself) {
+  // A square loop of side 1 whose last segment returns close to its first node.
+  const Mat3X loop =
+      chain({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), Vec3(0, 0.2, 0)});
+  // Segments 0 and 3 are 2 µm apart along the chain (from the end of 0 to the start of 3);
+  // segment 3 ends 0.2 µm from segment 0's start.
+  EXPECT_NEAR(chain_self_gap(loop, 0.05, 1.5, 1.0), 0.2 - 0.1, 1e-12);
+  // Pairs closer than 2.5 along the chain are not compared.
+  EXPECT_EQ(chain_self_gap(loop, 0.05, 2.5, 1.0), kNoGap);
+}
+
+TEST(ClearanceWorld, ContainmentAndProximityOfBodies) {
+  ClearanceWorld world(0.01);
+  const TetMesh big = test::kuhn_block(3, 1.0),
+                inner = test::kuhn_block(1, 0.5, Vec3(1.2, 1.2, 1.2));
+  world.add_body(0, big, extract_surface(big));
+  const auto c = world.body_conflict(inner, extract_surface(inner));
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->cell, 0);
+  EXPECT_EQ(c->gap_um, -kNoGap);
+  const TetMesh near = test::kuhn_block(1, 0.5, Vec3(3.005, 0, 0));
+  ASSERT_TRUE(world.body_conflict(near, extract_surface(near)).has_value());
+  const TetMesh clear = test::kuhn_block(1, 0.5, Vec3(3.02, 0, 0));
+  EXPECT_FALSE(world.body_conflict(clear, extract_surface(clear)).has_value());
+  // A filopodium of cell 0 reaching over to where a new body would go.
+  world.add_filopodium(0, 1, chain({Vec3(3, 1, 1), Vec3(3.5, 1, 1), Vec3(4, 1, 1)}), 0.1);
+  const TetMesh onto = test::kuhn_block(1, 0.5, Vec3(3.8, 0.7, 0.7));
+  const auto f = world.body_conflict(onto, extract_surface(onto));
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->with, Conflict::With::filopodium);
+  EXPECT_EQ(f->filopodium, 1);
+}
+
+}  // namespace
+}  // namespace filosim
