@@ -52,7 +52,9 @@ void check_generated_spec(const CellSpec& cell) {
   if (!problem.empty()) throw InputError(cell_location(cell), cell_title(cell) + ": " + problem);
 }
 
-TetMesh generated_mesh(const Scene& scene, const CellSpec& cell) {
+}  // namespace
+
+TetMesh generated_body_mesh(const Scene& scene, const CellSpec& cell) {
   check_generated_spec(cell);
   const RandomStream stream = cell_stream(scene, cell);
   const RadialBody body(cell.body, stream.child("roughness"));
@@ -62,9 +64,10 @@ TetMesh generated_mesh(const Scene& scene, const CellSpec& cell) {
   s.center_um = body.center();
   s.bounding_radius_um = 1.05 * body.bounding_radius();
   s.seed = static_cast<std::uint32_t>(stream.child("mesher").next_u64() >> 32);
-  TetMesh mesh = mesh_implicit([&body](const Vec3& p) { return body.level(p); }, s);
-  return mesh;
+  return mesh_implicit([&body](const Vec3& p) { return body.level(p); }, s);
 }
+
+namespace {
 
 TetMesh imported_mesh(const CellSpec& cell) {
   TetMesh mesh;
@@ -84,12 +87,20 @@ TetMesh imported_mesh(const CellSpec& cell) {
   return mesh;
 }
 
+TetMesh centred(TetMesh mesh, const Vec3& center) {
+  const Vec3 shift = center - mesh_centroid(mesh);
+  mesh.rest_positions.colwise() += shift;
+  return mesh;
+}
+
 }  // namespace
 
 CellGeometry build_cell_body(const Scene& scene, const CellSpec& cell) {
   CellGeometry g;
   g.label = cell.label;
-  g.mesh = cell.body.shape == BodyShape::mesh ? imported_mesh(cell) : generated_mesh(scene, cell);
+  g.mesh = cell.body.shape == BodyShape::mesh
+               ? imported_mesh(cell)
+               : centred(generated_body_mesh(scene, cell), cell.body.center_um);
   g.surface = extract_surface(g.mesh);
   if (cell.body.shape != BodyShape::mesh) {
     // Imported meshes were checked on reading; a generated one should never fail this.

@@ -16,11 +16,17 @@ SourceLocation cell_location(const CellSpec& cell);
 /// "cell 2 'name'" (just "cell 2" for an unnamed cell).
 std::string cell_title(const CellSpec& cell);
 
-/// The mesh, surface, rest volume and centroid and quality of the cell's body.
-/// Generated shapes are meshed at body.mesh_size (mesh_implicit); imported meshes
-/// (body.file) are rotated by body.orientation about their centroid, then moved so that the
-/// centroid is body.center. Throws InputError at the cell's table for an invalid body or an
-/// unreadable mesh file (then the file's own location comes first).
+/// The mesh, surface, rest volume and centroid and quality of the cell's body, whose rest
+/// centroid is body.center (SCENE_FORMAT.md: "initial centroid"), whatever the shape.
+/// Generated shapes are meshed at body.mesh_size (generated_body_mesh) and moved by the small
+/// offset (≲ the roughness amplitude / 10) between the rough shape's centroid and its centre;
+/// imported meshes (body.file) are rotated by body.orientation about their centroid, then
+/// moved. Throws InputError at the cell's table for an invalid body or an unreadable mesh file
+/// (then the file's own location comes first).
 CellGeometry build_cell_body(const Scene& scene, const CellSpec& cell);
+
+/// A generated body's mesh as the mesher makes it, before centring: its boundary nodes lie on
+/// the zero set of RadialBody(cell.body, cell_stream(scene, cell).child("roughness")).level.
+TetMesh generated_body_mesh(const Scene& scene, const CellSpec& cell);
 
 }  // namespace filosim

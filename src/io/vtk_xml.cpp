@@ -1,12 +1,10 @@
 #include "io/vtk_xml.h"
 
-#include <cassert>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <limits>
 #include <ostream>
-#include <sstream>
 #include <stdexcept>
 
 #include "io/atomic_file.h"
@@ -32,6 +30,13 @@ std::string base64_encode(const std::string& bytes) {
 }
 
 namespace {
+
+// The shortest decimal text that reads back as the same double.
+std::string shortest(double v) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
+  return std::string(buffer, result.ptr);
+}
 
 std::string xml_escaped(const std::string& text) {
   std::string out;
@@ -86,9 +91,8 @@ void write_array(std::ostream& out, const std::string& name, int components, con
     out << " format=\"binary\">\n          " << binary_payload(c) << "\n";
   } else {
     out << " format=\"ascii\">\n          ";
-    out.precision(std::numeric_limits<double>::max_digits10);
     for (std::size_t i = 0; i < c.values.size(); ++i) {
-      out << c.values[i] << ((i + 1) % 12 == 0 ? "\n          " : " ");
+      out << shortest(c.values[i]) << ((i + 1) % 12 == 0 ? "\n          " : " ");
     }
     out << "\n";
   }
@@ -189,9 +193,8 @@ void write_pvd(const std::filesystem::path& path, const std::vector<PvdDataSet>&
   write_file_atomically(path, [&](std::ostream& out) {
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
            "byte_order=\"LittleEndian\">\n  <Collection>\n";
-    out.precision(std::numeric_limits<double>::max_digits10);
     for (const PvdDataSet& d : datasets) {
-      out << "    <DataSet timestep=\"" << d.time_s << "\" group=\"\" part=\"" << d.part
+      out << "    <DataSet timestep=\"" << shortest(d.time_s) << "\" group=\"\" part=\"" << d.part
           << "\" file=\"" << xml_escaped(d.file) << "\"/>\n";
     }
     out << "  </Collection>\n</VTKFile>\n";

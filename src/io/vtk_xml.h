@@ -11,7 +11,7 @@
 
 namespace filosim {
 
-/// "ascii": decimal text, every double with 17 significant digits (exact round trip);
+/// "ascii": decimal text, each double in the shortest form that reads back exactly;
 /// "base64": VTK's inline binary format (a UInt64 byte count, then the little-endian values,
 /// one base64 stream per array), about a third of the size of ascii.
 enum class VtkEncoding { ascii, base64 };

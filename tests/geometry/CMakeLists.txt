@@ -16,3 +16,10 @@ filosim_add_test_suite(geometry
     test_tet_mesh_measures.cpp
     test_vtk_round_trip.cpp
   LIBS filosim::geometry filosim::io)
+
+# The paper's cells at 0.5 µm and its scene for several seeds: tens of seconds.
+filosim_add_test_suite(geometry_heavy
+  SOURCES heavy/test_paper_geometry.cpp clearance_oracle.cpp mesh_checks.cpp
+  LIBS filosim::geometry
+  LABELS heavy
+  TIMEOUT 900)
