@@ -14,14 +14,14 @@ namespace {
 struct Rejections {
   int spacing = 0;
   int itself = 0;
-  std::map<int, int> own_body_or_cell;  // 0-based cell -> count (bodies and filopodia)
-  std::map<int, int> filopodia;         // 0-based cell -> count (filopodia only)
+  std::map<int, int> by_cell;    // 0-based cell -> count (its body and its filopodia)
+  std::map<int, int> filopodia;  // 0-based cell -> count (its filopodia only)
 
   void add(const Conflict& c) {
     if (c.with == Conflict::With::itself) {
       ++itself;
     } else {
-      ++own_body_or_cell[c.cell];
+      ++by_cell[c.cell];
       if (c.with == Conflict::With::filopodium) ++filopodia[c.cell];
     }
   }
@@ -82,7 +82,7 @@ class CellPlacer {
     }
     fail("filopodium " + std::to_string(label) + " (generated, " + std::to_string(i + 1) + " of " +
              std::to_string(spec.count) + ")",
-         why);
+         kFilopodiumTries, why);
   }
 
   FilopodiumGeometry place_explicit(std::size_t j, int label) {
@@ -114,7 +114,7 @@ class CellPlacer {
         return *f;
       }
     }
-    fail(what, why, &e.where);
+    fail(what, tries, why, &e.where);
   }
 
   std::optional<FilopodiumGeometry> try_placement(const FilopodiumAttributes& a, const Placement& p,
@@ -144,7 +144,7 @@ class CellPlacer {
     throw InputError(where, cell_title(cell_) + ": " + message);
   }
 
-  [[noreturn]] void fail(const std::string& what, const Rejections& why,
+  [[noreturn]] void fail(const std::string& what, int tries, const Rejections& why,
                          const SourceLocation* where = nullptr) const;
 
   const Scene& scene_;
@@ -158,7 +158,7 @@ class CellPlacer {
   std::vector<Vec3> roots_;
 };
 
-void CellPlacer::fail(const std::string& what, const Rejections& why,
+void CellPlacer::fail(const std::string& what, int tries, const Rejections& why,
                       const SourceLocation* where) const {
   std::string reasons;
   const auto add = [&](int n, const std::string& text) {
@@ -169,7 +169,7 @@ void CellPlacer::fail(const std::string& what, const Rejections& why,
   add(why.spacing, "closer than min_spacing to another root");
   add(why.itself, "touching itself");
   int worst_cell = -1, worst = 0;
-  for (const auto& [c, n] : why.own_body_or_cell) {
+  for (const auto& [c, n] : why.by_cell) {
     const CellSpec& other = scene_.cells[static_cast<std::size_t>(c)];
     const auto fil = why.filopodia.find(c);
     const int nf = fil == why.filopodia.end() ? 0 : fil->second;
@@ -185,13 +185,15 @@ void CellPlacer::fail(const std::string& what, const Rejections& why,
   std::vector<Diagnostic> d;
   d.push_back(
       {where && !(where->file.empty() && where->key_path.empty()) ? *where : cell_location(cell_),
-       cell_title(cell_) + ": " + what +
-           " cannot be placed without collisions: every try was rejected (" + reasons +
+       cell_title(cell_) + ": " + what + " cannot be placed: " +
+           (tries == 1 ? std::string("its only placement")
+                       : "each of " + std::to_string(tries) + " placements") +
+           " was rejected (" + reasons +
            "); fewer, shorter or more widely spaced filopodia, or cells further apart, would fit"});
   if (worst_cell >= 0) {
     const CellSpec& other = scene_.cells[static_cast<std::size_t>(worst_cell)];
     d.push_back({cell_location(other),
-                 cell_title(other) + " is in the way of " + cell_title(cell_) + "'s filopodia"});
+                 cell_title(other) + " is in the way of the filopodia of " + cell_title(cell_)});
   }
   throw InputError(d);
 }

@@ -28,8 +28,9 @@ struct ImplicitMeshSettings {
 /// cells with radius–edge ratio <= 2 and size <= mesh_size; then sliver perturbation (towards
 /// a smallest dihedral angle of 10°) and exudation (12°) without time limits, sequentially, so
 /// the result depends only on the arguments: the same call gives a bit-identical mesh. The
-/// optimisers move and weight vertices without regard to the radius–edge bound, which a few
-/// tetrahedra of small bodies (a few elements across) then exceed slightly (up to ~2.2). Nodes and
+/// perturber moves vertices without regard to the refinement criteria, so a few elements end
+/// slightly outside them: radius–edge ratios up to ~2.2 on small bodies (a few elements
+/// across), boundary triangle angles down to ~24°. Nodes and
 /// tetrahedra are in a canonical order (see canonical_tet_mesh), tetrahedra positively oriented.
 /// Throws NumericalError if CGAL produces no tetrahedra.
 TetMesh mesh_implicit(const std::function<double(const Vec3&)>& level,

@@ -1,6 +1,9 @@
 #include "mesh_checks.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
+#include <numbers>
 
 #include "geometry/tet_mesh_measures.h"
 
@@ -42,6 +45,20 @@ namespace filosim::test {
            << "surface flux volume " << flux << " != tet volume " << tet_volume;
   }
   return ::testing::AssertionSuccess();
+}
+
+double min_surface_angle_deg(const TetMesh& mesh, const Surface& s) {
+  double smallest = 180.0;
+  for (Eigen::Index t = 0; t < s.triangles.cols(); ++t) {
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 a = mesh.rest_positions.col(s.triangles(i, t));
+      const Vec3 u = mesh.rest_positions.col(s.triangles((i + 1) % 3, t)) - a;
+      const Vec3 v = mesh.rest_positions.col(s.triangles((i + 2) % 3, t)) - a;
+      smallest =
+          std::min(smallest, std::atan2(u.cross(v).norm(), u.dot(v)) * 180.0 / std::numbers::pi);
+    }
+  }
+  return smallest;
 }
 
 }  // namespace filosim::test

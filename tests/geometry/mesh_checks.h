@@ -14,6 +14,9 @@ namespace filosim::test {
 /// the divergence theorem over the surface, ∮ x·n dA / 3, gives the tetrahedra's volume.
 ::testing::AssertionResult surface_is_closed_and_outward(const TetMesh& mesh, const Surface& s);
 
+/// The smallest interior angle of the boundary triangles [degrees].
+double min_surface_angle_deg(const TetMesh& mesh, const Surface& s);
+
 /// Bitwise equality of positions and indices.
 inline bool identical_bytes(const TetMesh& a, const TetMesh& b) {
   return a.rest_positions.cols() == b.rest_positions.cols() && a.tets.cols() == b.tets.cols() &&

@@ -71,6 +71,11 @@ TEST_F(PaperEllipsoid, QualityCriteriaAreMet) {
   EXPECT_LE(q.max_radius_edge_ratio, 2.0);
   EXPECT_GE(q.min_dihedral_deg, 5.0) << "slivers left after perturbation and exudation";
   EXPECT_LE(q.max_dihedral_deg, 170.0);
+  const double facet_angle = test::min_surface_angle_deg(body_->mesh, body_->surface);
+  RecordProperty("min_surface_angle_deg", std::to_string(facet_angle));
+  // Refinement ends with every boundary facet's angles >= 25°; perturbation then slides
+  // boundary vertices along the surface, which can close an angle by a degree or so.
+  EXPECT_GE(facet_angle, 22.0);
   const double edge = mean_edge_length(body_->mesh);
   EXPECT_GT(edge, 0.8);
   EXPECT_LT(edge, 1.25);

@@ -61,6 +61,12 @@ TEST_P(PaperCells, MeshesMeetTheCriteriaAndTheShapesVolume) {
     EXPECT_TRUE(test::surface_is_closed_and_outward(g.mesh, g.surface));
     EXPECT_LE(g.quality.max_radius_edge_ratio, 2.0);
     EXPECT_GE(g.quality.min_dihedral_deg, 5.0);
+    const double facet_angle = test::min_surface_angle_deg(g.mesh, g.surface);
+    RecordProperty("cell" + std::to_string(cell.label) + "_min_surface_angle_deg",
+                   std::to_string(facet_angle));
+    // Refinement ends with every boundary facet's angles >= 25°; perturbation then slides
+    // boundary vertices along the surface, which can close an angle by a degree or so.
+    EXPECT_GE(facet_angle, 22.0);
     const double edge = mean_edge_length(g.mesh);
     EXPECT_GT(edge, 0.8 * h);
     EXPECT_LT(edge, 1.25 * h);
