@@ -8,5 +8,6 @@ filosim_add_module(io
     tiff_handle.cpp
     tiff_reader.cpp
     tiff_writer.cpp
+    vtk_xml.cpp
   PUBLIC_DEPS filosim::common
   PRIVATE_DEPS ext::openssl ext::png ext::tiff)

@@ -20,3 +20,4 @@ filosim_add_benchmark(bench_tet_cholesky
 target_include_directories(bench_tet_cholesky PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # Proximity detection (issue 6): time per step against the number of primitives, 1k to 100k.
 filosim_add_benchmark(bench_collision SOURCES bench_collision.cpp LIBS filosim::collision)
+filosim_add_benchmark(bench_meshing SOURCES bench_meshing.cpp LIBS filosim::geometry)
