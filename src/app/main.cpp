@@ -1,3 +1,167 @@
+// The filosim command line: `filosim run`, `filosim validate`, help and version.
+#include <boost/program_options.hpp>
+
 #include <iostream>
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "common/interrupt.h"
+#include "common/log.h"
+#include "common/progress.h"
 #include "common/version.h"
-int main() { std::cout << filosim::version() << "\n"; }
+#include "pipeline/pipeline.h"
+#include "scene/loader.h"
+#include "scene/writer.h"
+
+namespace po = boost::program_options;
+
+namespace {
+
+constexpr int kOk = 0, kRuntimeFailure = 1, kBadInput = 2, kInterrupted = 130;
+
+const char* kUsage =
+    R"(filosim: synthetic 3D time-lapse microscopy of interacting motile cells with filopodia
+
+usage:
+  filosim run SCENE -o OUT [--threads N] [--quiet]   simulate SCENE, write the outputs into OUT
+  filosim validate SCENE                             check SCENE, print it resolved (internal units)
+  filosim help [COMMAND]                             this text, or a command's options
+  filosim --version
+
+exit codes:
+  0    success
+  1    runtime failure (numerical trouble, I/O error)
+  2    bad input (scene, mesh or PSF file, command-line arguments)
+  130  interrupted (Ctrl-C); every file written so far is complete
+
+The scene format is described in docs/scene-format.md, the outputs in docs/outputs.md.
+)";
+
+struct Command {
+  po::options_description options;
+  po::positional_options_description positional;
+};
+
+Command run_command() {
+  Command c{po::options_description("filosim run SCENE -o OUT [options]"), {}};
+  c.options.add_options()("scene", po::value<std::string>()->required(), "the scene file (TOML)")(
+      "output,o", po::value<std::string>()->required(),
+      "output folder (created; an earlier filosim run in it is replaced)")(
+      "threads", po::value<int>(), "worker threads, 0 = all cores (default: solver.threads)")(
+      "quiet,q", po::bool_switch(), "only warnings and errors; no progress bar")(
+      "help,h", po::bool_switch(), "this help");
+  c.positional.add("scene", 1);
+  return c;
+}
+
+Command validate_command() {
+  Command c{po::options_description("filosim validate SCENE"), {}};
+  c.options.add_options()("scene", po::value<std::string>()->required(), "the scene file (TOML)")(
+      "help,h", po::bool_switch(), "this help");
+  c.positional.add("scene", 1);
+  return c;
+}
+
+po::variables_map parse(const Command& c, const std::vector<std::string>& args) {
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(c.options).positional(c.positional).run(), vm);
+  return vm;
+}
+
+void print_warnings(const filosim::Scene& scene) {
+  for (const auto& w : scene.warnings) {
+    filosim::log_warning(filosim::format_diagnostic(w));
+  }
+}
+
+int run(const std::vector<std::string>& args) {
+  const Command c = run_command();
+  po::variables_map vm = parse(c, args);
+  if (vm["help"].as<bool>()) {
+    std::cout << c.options;
+    return kOk;
+  }
+  po::notify(vm);
+  const bool quiet = vm["quiet"].as<bool>();
+  if (quiet) filosim::set_log_level(filosim::LogLevel::warning);
+  const filosim::Scene scene = filosim::load_scene(vm["scene"].as<std::string>());
+  print_warnings(scene);
+  filosim::RunOptions options;
+  options.output_folder = vm["output"].as<std::string>();
+  if (vm.count("threads")) {
+    if (vm["threads"].as<int>() < 0) {
+      throw filosim::InputError({"", 0, 0, "--threads"}, "must be >= 0");
+    }
+    options.threads = vm["threads"].as<int>();
+  }
+  options.progress = !quiet && filosim::Progress::stderr_is_terminal();
+  filosim::run_pipeline(scene, options);
+  return kOk;
+}
+
+int validate(const std::vector<std::string>& args) {
+  const Command c = validate_command();
+  po::variables_map vm = parse(c, args);
+  if (vm["help"].as<bool>()) {
+    std::cout << c.options;
+    return kOk;
+  }
+  po::notify(vm);
+  const filosim::Scene scene = filosim::load_scene(vm["scene"].as<std::string>());
+  print_warnings(scene);
+  filosim::check_scene_geometry(scene);
+  std::cout << filosim::write_resolved_scene(scene);
+  return kOk;
+}
+
+int dispatch(int argc, char** argv) {
+  const std::vector<std::string> all(argv + 1, argv + argc);
+  if (all.empty()) {
+    std::cerr << kUsage;
+    return kBadInput;
+  }
+  const std::string& command = all[0];
+  const std::vector<std::string> rest(all.begin() + 1, all.end());
+  if (command == "--version" || command == "version") {
+    std::cout << "filosim " << filosim::version() << "\n";
+    return kOk;
+  }
+  if (command == "--help" || command == "-h" || command == "help") {
+    if (!rest.empty() && rest[0] == "run") {
+      std::cout << run_command().options;
+    } else if (!rest.empty() && rest[0] == "validate") {
+      std::cout << validate_command().options;
+    } else {
+      std::cout << kUsage;
+    }
+    return kOk;
+  }
+  if (command == "run") return run(rest);
+  if (command == "validate") return validate(rest);
+  std::cerr << "filosim: unknown command '" << command << "'\n\n" << kUsage;
+  return kBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  filosim::install_interrupt_handler();
+  try {
+    return dispatch(argc, argv);
+  } catch (const po::error& e) {
+    std::cerr << "filosim: " << e.what() << " (see filosim help)\n";
+    return kBadInput;
+  } catch (const filosim::InputError& e) {
+    for (const auto& d : e.diagnostics()) {
+      std::cerr << "filosim: error: " << filosim::format_diagnostic(d) << "\n";
+    }
+    return kBadInput;
+  } catch (const filosim::Interrupted&) {
+    std::cerr << "filosim: interrupted\n";
+    return kInterrupted;
+  } catch (const std::exception& e) {
+    std::cerr << "filosim: error: " << e.what() << "\n";
+    return kRuntimeFailure;
+  }
+}

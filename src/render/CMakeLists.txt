@@ -8,6 +8,7 @@ filosim_add_module(render
     convolution.cpp
     filopodium_particle_seeding.cpp
     illumination.cpp
+    label_raster.cpp
     microscope.cpp
     particle_cloud.cpp
     phantom_grid.cpp
@@ -19,7 +20,6 @@ filosim_add_module(render
     psf_gaussian.cpp
     psf_support.cpp
     snr.cpp
-    tet_locator.cpp
     texture.cpp
     texture_density.cpp
     volume.cpp

@@ -40,7 +40,7 @@ void seed_element(const FilopodiumGeometry& f, int e, const CellTextureDensity& 
     const Vec3 p = a + frame * local;
     if (distance_to_segment(p, a, b) > radius) continue;
     if (!(keep < density.filopodium_brightness() * density.body_density(p))) continue;
-    if (in_lower_capsule(x, e, p, radius) || body.contains(p)) continue;
+    if (in_lower_capsule(x, e, p, radius) || body.locate(p).has_value()) continue;
     const double s = chord_parameter(p, a, b);
     const Vec3 offset = beam_frame(f.rest_rotations, e, s).conjugate() * (p - (a + s * (b - a)));
     out.push_back(e, s, offset);

@@ -3,7 +3,7 @@
 #include "common/random.h"
 #include "geometry/filopodium_geometry.h"
 #include "render/particle_cloud.h"
-#include "render/tet_locator.h"
+#include "geometry/tet_locator.h"
 #include "render/texture_density.h"
 
 namespace filosim {

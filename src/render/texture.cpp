@@ -7,9 +7,9 @@
 #include <string>
 
 #include "common/stopwatch.h"
+#include "geometry/tet_locator.h"
 #include "render/body_particle_seeding.h"
 #include "render/filopodium_particle_seeding.h"
-#include "render/tet_locator.h"
 #include "render/texture_density.h"
 
 namespace filosim {

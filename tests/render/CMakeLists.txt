@@ -9,12 +9,12 @@ filosim_add_test_suite(render
     test_convolution.cpp
     test_filopodium_particles.cpp
     test_illumination.cpp
+    test_label_raster.cpp
     test_microscope.cpp
     test_phantom.cpp
     test_psf.cpp
     test_psf_file.cpp
     test_snr.cpp
-    test_tet_locator.cpp
     test_voxel_integration.cpp
   LIBS filosim::render filosim::io filosim_render_fixtures ext::tbb)
 

@@ -1,0 +1,49 @@
+#include "pipeline/internal/mechanics_log.h"
+
+#include <stdexcept>
+
+namespace filosim::pipeline_internal {
+
+MechanicsLog::MechanicsLog(const RunContext& c, bool contacts) {
+  steps_file_ = std::make_unique<AtomicFile>(c.out / "steps.csv");
+  steps_.open(steps_file_->temp_path());
+  steps_.precision(9);
+  steps_ << "step,frame,time_s,contacts,equality_rows,pgs_iterations,pgs_residual,"
+            "max_penetration_um,max_attachment_error_um,total_normal_force_pN,kinetic_energy,"
+            "elastic_energy,ms_dynamics,ms_detection,ms_response\n";
+  if (contacts) {
+    contacts_file_ = std::make_unique<AtomicFile>(c.out / "contacts.csv");
+    contacts_.open(contacts_file_->temp_path());
+    contacts_.precision(9);
+    contacts_ << "frame,class,a,b,rows,total_force_pN,min_gap_um\n";
+  }
+}
+
+void MechanicsLog::step(const StepRecord& r) {
+  steps_ << r.step << ',' << r.frame << ',' << r.time_s << ',' << r.contacts << ','
+         << r.equality_rows << ',' << r.pgs_iterations << ',' << r.pgs_residual_um << ','
+         << r.max_penetration_um << ',' << r.max_attachment_error_um << ','
+         << r.total_normal_force_pn << ',' << r.kinetic_energy << ',' << r.elastic_energy << ','
+         << r.ms_dynamics << ',' << r.ms_detection << ',' << r.ms_response << '\n';
+}
+
+void MechanicsLog::frame_contacts(int frame, const std::vector<PairContacts>& pairs) {
+  if (!contacts_file_) return;
+  for (const PairContacts& p : pairs) {
+    contacts_ << frame << ',' << p.pair_class << ',' << p.a << ',' << p.b << ',' << p.rows << ','
+              << p.total_force_pn << ',' << p.min_gap_um << '\n';
+  }
+}
+
+void MechanicsLog::finish() {
+  steps_.close();
+  if (!steps_) throw std::runtime_error("error while writing steps.csv");
+  steps_file_->commit();
+  if (contacts_file_) {
+    contacts_.close();
+    if (!contacts_) throw std::runtime_error("error while writing contacts.csv");
+    contacts_file_->commit();
+  }
+}
+
+}  // namespace filosim::pipeline_internal

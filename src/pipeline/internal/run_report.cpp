@@ -1,0 +1,72 @@
+#include "pipeline/internal/run_report.h"
+
+#include "common/version.h"
+#include "io/sha256.h"
+#include "pipeline/provenance.h"
+
+namespace filosim::pipeline_internal {
+namespace {
+
+nlohmann::json effects(const Effects& e) {
+  nlohmann::json collisions = nlohmann::json::array(), optics = nlohmann::json::array();
+  const auto add = [](nlohmann::json& list, bool on, const char* name) {
+    if (on) list.push_back(name);
+  };
+  add(collisions, e.collisions.body_body, "body-body");
+  add(collisions, e.collisions.body_filopodium, "body-filopodium");
+  add(collisions, e.collisions.filopodium_filopodium, "filopodium-filopodium");
+  add(collisions, e.collisions.self, "self");
+  add(collisions, e.collisions.obstacle, "obstacle");
+  add(optics, e.optics.blur, "blur");
+  add(optics, e.optics.illumination, "illumination");
+  add(optics, e.optics.shot_noise, "shot-noise");
+  add(optics, e.optics.dark_current, "dark-current");
+  add(optics, e.optics.readout_noise, "readout-noise");
+  add(optics, e.optics.background, "background");
+  return {{"mechanics", e.mechanics},   {"filopodia", e.filopodia}, {"collisions", collisions},
+          {"tip_forces", e.tip_forces}, {"texture", e.texture},     {"optics", optics}};
+}
+
+}  // namespace
+
+nlohmann::json run_header(const RunContext& c, int threads) {
+  nlohmann::json provenance_json = nlohmann::json::object();
+  for (const auto& [k, v] : provenance()) provenance_json[k] = v;
+  nlohmann::json scene = {{"path", c.scene.source_file}, {"name", c.scene.info.name}};
+  if (!c.scene.source_file.empty()) scene["sha256"] = sha256_of_file(c.scene.source_file);
+  return {{"version", std::string(version())},
+          {"scene", scene},
+          {"seed", c.scene.info.seed},
+          {"threads", threads},
+          {"engine", "fem"},
+          {"provenance", provenance_json},
+          {"effects", effects(c.scene.effects)}};
+}
+
+nlohmann::json mesh_report(const Geometry& g) {
+  nlohmann::json cells = nlohmann::json::array(), filopodia = nlohmann::json::array();
+  for (const CellGeometry& c : g.cells) {
+    cells.push_back({{"cell", c.label},
+                     {"tets", c.mesh.tet_count()},
+                     {"nodes", c.mesh.node_count()},
+                     {"surface_triangles", c.surface.triangles.cols()},
+                     {"volume_um3", c.rest_volume_um3},
+                     {"min_dihedral_deg", c.quality.min_dihedral_deg},
+                     {"max_dihedral_deg", c.quality.max_dihedral_deg},
+                     {"max_radius_edge_ratio", c.quality.max_radius_edge_ratio}});
+  }
+  for (const FilopodiumGeometry& f : g.filopodia) {
+    filopodia.push_back({{"label", f.label}, {"cell", f.cell}, {"nodes", f.node_count()}});
+  }
+  return {{"cells", cells}, {"filopodia", filopodia}};
+}
+
+nlohmann::json stage_report(const StageClock& clock) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [name, s] : clock.stats()) {
+    out[name] = {{"calls", s.calls}, {"seconds", s.seconds}};
+  }
+  return out;
+}
+
+}  // namespace filosim::pipeline_internal

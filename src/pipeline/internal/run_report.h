@@ -1,0 +1,17 @@
+#pragma once
+// run.json (OUTPUTS.md): the machine-readable facts of a run.
+#include <nlohmann/json.hpp>
+
+#include "pipeline/internal/run_context.h"
+
+namespace filosim::pipeline_internal {
+
+/// version, scene (path, SHA-256), seed, threads, engine, provenance, effects.
+nlohmann::json run_header(const RunContext& context, int threads);
+/// mesh: per cell tets, nodes, surface triangles, quality; per filopodium nodes. Mechanics
+/// figures (core nodes, floored nodes) are added by the caller.
+nlohmann::json mesh_report(const Geometry& geometry);
+/// stages: { name: { calls, seconds } } for every stage in the clock.
+nlohmann::json stage_report(const StageClock& clock);
+
+}  // namespace filosim::pipeline_internal

@@ -1,0 +1,27 @@
+#pragma once
+// Running a scene: the stages its [effects] and [output] call for (stage_plan.h), frame by
+// frame, into the output folder (OUTPUTS.md).
+#include <filesystem>
+#include <optional>
+
+#include "scene/scene.h"
+
+namespace filosim {
+
+struct RunOptions {
+  std::filesystem::path output_folder;
+  std::optional<int> threads;  ///< overrides solver.threads; 0 = all cores
+  bool progress = false;       ///< draw a progress bar on stderr
+};
+
+/// Builds the geometry (input errors surface here, before anything is written), prepares the
+/// output folder and runs every planned stage. Throws InputError for bad input (nothing is
+/// written then), NumericalError or std::runtime_error for failures, Interrupted on Ctrl-C
+/// (the files written so far are complete).
+void run_pipeline(const Scene& scene, const RunOptions& options);
+
+/// What `filosim validate` adds to the loader's checks: the geometry is built (meshes read,
+/// cells placed, filopodia fitted), so geometric errors are reported before a run.
+void check_scene_geometry(const Scene& scene);
+
+}  // namespace filosim

@@ -1,0 +1,48 @@
+#pragma once
+// Calls and wall time per stage, for run.json's "stages" and "wall_seconds".
+#include <map>
+#include <string>
+
+#include "common/stopwatch.h"
+
+namespace filosim {
+
+struct StageStats {
+  long calls = 0;
+  double seconds = 0.0;
+};
+
+class StageClock {
+ public:
+  /// Registers a stage with zero calls (a built stage appears in run.json even if never run).
+  void declare(const std::string& name) { stats_.try_emplace(name); }
+  void add(const std::string& name, double seconds) {
+    StageStats& s = stats_[name];
+    ++s.calls;
+    s.seconds += seconds;
+  }
+  /// Replaces a stage's figures with totals measured elsewhere (the microscope's own clock).
+  void set(const std::string& name, long calls, double seconds) {
+    stats_[name] = StageStats{calls, seconds};
+  }
+  const std::map<std::string, StageStats>& stats() const { return stats_; }
+
+ private:
+  std::map<std::string, StageStats> stats_;
+};
+
+/// Times one call of a stage: RAII, added to the clock when it goes out of scope.
+class ScopedStage {
+ public:
+  ScopedStage(StageClock& clock, std::string name) : clock_(clock), name_(std::move(name)) {}
+  ~ScopedStage() { clock_.add(name_, watch_.seconds()); }
+  ScopedStage(const ScopedStage&) = delete;
+  ScopedStage& operator=(const ScopedStage&) = delete;
+
+ private:
+  StageClock& clock_;
+  std::string name_;
+  Stopwatch watch_;
+};
+
+}  // namespace filosim

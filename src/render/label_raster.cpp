@@ -1,0 +1,189 @@
+#include "render/label_raster.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "geometry/closest_points.h"
+
+namespace filosim {
+namespace {
+
+// Who set a voxel of the cell mask: a body, or a filopodium (then its index).
+constexpr int kBody = -1;
+
+struct VoxelRange {
+  Vec3i lo, hi;  // inclusive; empty when lo > hi somewhere
+};
+
+// The voxels whose centres lie in [min, max].
+VoxelRange centres_within(const VoxelGridGeometry& g, const Vec3& min, const Vec3& max) {
+  VoxelRange r;
+  for (int a = 0; a < 3; ++a) {
+    const double lo = (min[a] - g.origin_um[a]) / g.voxel_size_um[a] - 0.5;
+    const double hi = (max[a] - g.origin_um[a]) / g.voxel_size_um[a] - 0.5;
+    r.lo[a] = std::max(0, static_cast<int>(std::ceil(lo)));
+    r.hi[a] = std::min(g.size[a] - 1, static_cast<int>(std::floor(hi)));
+  }
+  return r;
+}
+
+Vec3 centre(const VoxelGridGeometry& g, int i, int j, int k) {
+  return g.origin_um + (Vec3(i, j, k).array() + 0.5).matrix().cwiseProduct(g.voxel_size_um);
+}
+
+template <class F>
+void for_each_voxel(const VoxelRange& r, F&& f) {
+  for (int k = r.lo.z(); k <= r.hi.z(); ++k)
+    for (int j = r.lo.y(); j <= r.hi.y(); ++j)
+      for (int i = r.lo.x(); i <= r.hi.x(); ++i) f(i, j, k);
+}
+
+// Depth of p inside a cell's body: its distance to the body's current surface.
+double body_depth(const CellGeometry& cell, const Mat3X& x, const Vec3& p) {
+  double d = std::numeric_limits<double>::infinity();
+  const Mat3Xi& t = cell.surface.triangles;
+  for (Eigen::Index f = 0; f < t.cols(); ++f) {
+    d = std::min(
+        d, closest_point_triangle(p, x.col(t(0, f)), x.col(t(1, f)), x.col(t(2, f))).distance);
+  }
+  return d;
+}
+
+// Depth of p inside a filopodium's tube: radius minus the distance to its centreline.
+double tube_depth(const FilopodiumGeometry& f, const Mat3X& x, const Vec3& p) {
+  double d = std::numeric_limits<double>::infinity();
+  for (Eigen::Index s = 0; s + 1 < x.cols(); ++s) {
+    d = std::min(d, closest_segment_segment(p, p, x.col(s), x.col(s + 1)).distance);
+  }
+  return f.radius_um - d;
+}
+
+class Rasterizer {
+ public:
+  Rasterizer(const Geometry& g, const Frame& frame, const VoxelGridGeometry& grid)
+      : g_(g), frame_(frame), grid_(grid) {
+    const auto n = static_cast<std::size_t>(grid.voxel_count());
+    masks_.cells = VolumeU16(grid.size, grid.voxel_size_um, grid.origin_um);
+    masks_.filopodia = VolumeU16(grid.size, grid.voxel_size_um, grid.origin_um);
+    setter_.assign(n, kBody);
+    body_of_.assign(n, 0);
+  }
+
+  LabelMasks run() {
+    for (std::size_t c = 0; c < g_.cells.size(); ++c) rasterize_body(c);
+    for (std::size_t f = 0; f < g_.filopodia.size(); ++f) rasterize_filopodium(f);
+    // A filopodium voxel belongs to its cell.
+    for (std::size_t v = 0; v < masks_.filopodia.size(); ++v) {
+      const int fil = masks_.filopodia[v];
+      if (fil != 0 && masks_.cells[v] != cell_of_filopodium(fil)) masks_.filopodia[v] = 0;
+    }
+    return std::move(masks_);
+  }
+
+ private:
+  int cell_of_filopodium(int label) const {
+    return g_.filopodia[static_cast<std::size_t>(label - 1)].cell;
+  }
+  std::size_t index(int i, int j, int k) const {
+    return static_cast<std::size_t>(grid_.linear_index(i, j, k));
+  }
+
+  // Depth of a voxel centre in whatever set the cell mask there.
+  double owner_depth(std::size_t v, const Vec3& p) const {
+    const int setter = setter_[v];
+    if (setter == kBody) {
+      const int cell = masks_.cells[v];
+      return body_depth(g_.cells[static_cast<std::size_t>(cell - 1)],
+                        frame_.body_positions[static_cast<std::size_t>(cell - 1)], p);
+    }
+    return tube_depth(g_.filopodia[static_cast<std::size_t>(setter)],
+                      frame_.filopodium_positions[static_cast<std::size_t>(setter)], p);
+  }
+
+  // Claims voxel v for `cell` (set by a body, or by filopodium `setter`) at depth `depth`
+  // (computed lazily: only ties need it).
+  template <class Depth>
+  bool claim(std::size_t v, const Vec3& p, int cell, int setter, const Depth& depth) {
+    const int owner = masks_.cells[v];
+    if (owner == cell) return true;
+    if (owner != 0) {
+      ++masks_.tie_voxels;
+      if (depth() <= owner_depth(v, p)) return false;
+    }
+    masks_.cells[v] = static_cast<std::uint16_t>(cell);
+    setter_[v] = setter;
+    return true;
+  }
+
+  void rasterize_body(std::size_t c) {
+    const CellGeometry& cell = g_.cells[c];
+    const Mat3X& x = frame_.body_positions[c];
+    const int label = cell.label;
+    for (Eigen::Index t = 0; t < cell.mesh.tets.cols(); ++t) {
+      const Vec3 x0 = x.col(cell.mesh.tets(0, t));
+      Mat3 ds;
+      for (int a = 0; a < 3; ++a) ds.col(a) = x.col(cell.mesh.tets(a + 1, t)) - x0;
+      const double det = ds.determinant();
+      if (!(std::abs(det) > 0.0)) continue;  // a flat element holds no voxel centre
+      const Mat3 inverse = ds.inverse();
+      Vec3 lo = x0, hi = x0;
+      for (int a = 0; a < 3; ++a) {
+        lo = lo.cwiseMin(x.col(cell.mesh.tets(a + 1, t)));
+        hi = hi.cwiseMax(x.col(cell.mesh.tets(a + 1, t)));
+      }
+      for_each_voxel(centres_within(grid_, lo, hi), [&](int i, int j, int k) {
+        const Vec3 p = centre(grid_, i, j, k);
+        const Vec3 b = inverse * (p - x0);
+        if (b.minCoeff() < 0.0 || b.sum() > 1.0) return;
+        const std::size_t v = index(i, j, k);
+        body_of_[v] = static_cast<std::uint16_t>(label);
+        claim(v, p, label, kBody, [&] { return body_depth(cell, x, p); });
+      });
+    }
+  }
+
+  void rasterize_filopodium(std::size_t f) {
+    const FilopodiumGeometry& fil = g_.filopodia[f];
+    const Mat3X& x = frame_.filopodium_positions[f];
+    const double r = fil.radius_um;
+    for (Eigen::Index s = 0; s + 1 < x.cols(); ++s) {
+      const Vec3 a = x.col(s), b = x.col(s + 1);
+      const VoxelRange range = centres_within(grid_, a.cwiseMin(b) - Vec3::Constant(r),
+                                              a.cwiseMax(b) + Vec3::Constant(r));
+      for_each_voxel(range, [&](int i, int j, int k) {
+        const Vec3 p = centre(grid_, i, j, k);
+        const double axis = closest_segment_segment(p, p, a, b).distance;
+        if (axis > r) return;
+        const std::size_t v = index(i, j, k);
+        const auto depth = [&] { return tube_depth(fil, x, p); };
+        if (!claim(v, p, fil.cell, static_cast<int>(f), depth)) return;
+        if (body_of_[v] == fil.cell) return;  // inside its own body: not filopodium
+        const int other = masks_.filopodia[v];
+        if (other == fil.label) return;
+        if (other != 0) {
+          ++masks_.tie_voxels;
+          const std::size_t o = static_cast<std::size_t>(other - 1);
+          if (depth() <= tube_depth(g_.filopodia[o], frame_.filopodium_positions[o], p)) return;
+        }
+        masks_.filopodia[v] = static_cast<std::uint16_t>(fil.label);
+      });
+    }
+  }
+
+  const Geometry& g_;
+  const Frame& frame_;
+  const VoxelGridGeometry& grid_;
+  LabelMasks masks_;
+  std::vector<int> setter_;             // per voxel: kBody or the filopodium index
+  std::vector<std::uint16_t> body_of_;  // per voxel: the cell whose body holds its centre
+};
+
+}  // namespace
+
+LabelMasks rasterize_labels(const Geometry& geometry, const Frame& frame,
+                            const VoxelGridGeometry& grid) {
+  return Rasterizer(geometry, frame, grid).run();
+}
+
+}  // namespace filosim

@@ -1,0 +1,33 @@
+#include "sim/mechanical_model.h"
+
+#include "mechanics/tet_core.h"
+
+namespace filosim {
+
+MechanicalModel::MechanicalModel(const Scene& scene, const Geometry& geometry) {
+  const double h = scene.info.time_step_s;
+  for (std::size_t c = 0; c < geometry.cells.size(); ++c) {
+    const CellGeometry& cell = geometry.cells[c];
+    const CellSpec& spec = scene.cells[c];
+    TetBodySettings settings;
+    settings.time_step_s = h;
+    settings.min_mass_ratio = scene.solver.min_mass_ratio;
+    settings.core_nodes = select_core_nodes(cell.mesh, spec.trajectory.core_radius_um);
+    bodies_.push_back(
+        std::make_unique<TetBody>(cell.mesh, scene.material(spec.material), settings));
+  }
+  for (const FilopodiumGeometry& f : geometry.filopodia) {
+    chains_.push_back(
+        std::make_unique<BeamChain>(f, scene.material(f.material), h, scene.solver.min_mass_ratio));
+  }
+  for (auto& b : bodies_) components_.push_back(b.get());
+  for (auto& c : chains_) components_.push_back(c.get());
+}
+
+Eigen::Index MechanicalModel::dof_of(int id, int node) const {
+  if (id < body_count()) return bodies_[static_cast<std::size_t>(id)]->dof_index(node);
+  if (id < static_cast<int>(components_.size())) return 6 * Eigen::Index{node};
+  return -1;
+}
+
+}  // namespace filosim

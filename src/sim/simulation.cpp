@@ -1,0 +1,338 @@
+#include "sim/simulation.h"
+
+#include <oneapi/tbb/parallel_for.h>
+
+#include <algorithm>
+#include <map>
+#include <optional>
+
+#include "collision/proximity_layer.h"
+#include "collision/scene_proximity.h"
+#include "common/error.h"
+#include "common/log.h"
+#include "common/random.h"
+#include "common/stopwatch.h"
+#include "mechanics/compliance.h"
+#include "mechanics/constraint_warm_start.h"
+#include "mechanics/lcp_problem.h"
+#include "mechanics/pgs.h"
+#include "sim/contact_rows.h"
+#include "sim/mechanical_model.h"
+#include "sim/root_attachment.h"
+#include "sim/tip_force_schedule.h"
+#include "sim/trajectory.h"
+
+namespace filosim {
+
+struct Simulation::Impl {
+  Impl(const Scene& s, const Geometry& g);
+
+  void drive();
+  void free_motion();
+  void detect();
+  void respond();
+  void finish_record();
+  std::string component_name(int id) const;
+  std::string cells_of(const std::vector<int>& components) const;
+
+  const Scene& scene;
+  const Geometry& geometry;
+  MechanicalModel model;
+  std::vector<Trajectory> trajectories;
+  std::vector<TipForceSchedule> tip_forces;   // empty without effects.tip_forces
+  std::unique_ptr<ProximityLayer> proximity;  // null without effects.collisions
+  std::vector<RootAttachment> roots;
+  ImpulseMemory memory;
+  PgsSettings pgs;
+  long step = 0;
+  StepRecord record;
+  MechanicsTotals totals;
+  std::vector<Contact> contacts;
+  std::vector<ConstraintRow> rows;
+  VecX impulse, violation_after;
+  double seconds_dynamics = 0, seconds_detection = 0, seconds_response = 0;
+  bool warned_infeasible = false, warned_unconverged = false;
+};
+
+Simulation::Impl::Impl(const Scene& s, const Geometry& g)
+    : scene(s), geometry(g), model(s, g), proximity(make_scene_proximity(s, g)) {
+  for (std::size_t c = 0; c < g.cells.size(); ++c) {
+    trajectories.emplace_back(g.cells[c].rest_centroid_um, s.cells[c].trajectory.waypoints);
+  }
+  const RandomStream tip_stream = RandomStream(s.info.seed).child("tip_force");
+  for (std::size_t f = 0; f < g.filopodia.size(); ++f) {
+    const FilopodiumGeometry& fil = g.filopodia[f];
+    roots.emplace_back(g.cells[static_cast<std::size_t>(fil.cell - 1)], fil, fil.cell - 1,
+                       model.chain_component(static_cast<int>(f)));
+    if (s.effects.tip_forces && fil.tip_force.present) {
+      tip_forces.emplace_back(
+          fil, s.info.frames,
+          tip_stream.child("cell", static_cast<std::uint64_t>(fil.cell))
+              .child("filopodium", static_cast<std::uint64_t>(fil.index_in_cell)));
+    } else {
+      tip_forces.emplace_back(fil, 1, tip_stream);  // amplitude 0: no force
+    }
+  }
+  pgs.tolerance = s.solver.tolerance;
+  pgs.contact_distance_um = s.solver.contact_distance_um;
+  pgs.max_iterations = s.solver.max_iterations;
+}
+
+void Simulation::Impl::drive() {
+  const int spf = scene.info.steps_per_frame;
+  const double frame_time = static_cast<double>(step) / spf;
+  for (int c = 0; c < model.body_count(); ++c) {
+    model.body(c).set_core_target(trajectories[static_cast<std::size_t>(c)].at_frame(frame_time));
+  }
+  const int frame_start = static_cast<int>((step - 1) / spf);
+  for (int f = 0; f < model.chain_count(); ++f) {
+    const bool on = scene.effects.tip_forces &&
+                    geometry.filopodia[static_cast<std::size_t>(f)].tip_force.present;
+    model.chain(f).set_tip_force(
+        on ? tip_forces[static_cast<std::size_t>(f)].force_during_frame(frame_start)
+           : Vec3::Zero());
+  }
+}
+
+void Simulation::Impl::free_motion() {
+  const auto components = model.components();
+  std::vector<StepStatus> status(components.size(), StepStatus::ok);
+  tbb::parallel_for(std::size_t{0}, components.size(), [&](std::size_t i) {
+    status[i] = components[i]->free_motion(scene.info.time_step_s);
+  });
+  for (std::size_t i = 0; i < status.size(); ++i) {
+    if (status[i] != StepStatus::ok) {
+      throw NumericalError("step " + std::to_string(step) + ", free motion of " +
+                           component_name(static_cast<int>(i)) + ": " + to_string(status[i]));
+    }
+  }
+}
+
+void Simulation::Impl::detect() {
+  contacts.clear();
+  if (!proximity) return;
+  for (int c = 0; c < model.body_count(); ++c) {
+    proximity->set_positions(body_component(c), model.body(c).positions());
+  }
+  for (int f = 0; f < model.chain_count(); ++f) {
+    proximity->set_positions(model.chain_component(f), model.chain(f).positions());
+  }
+  contacts = proximity->detect();
+  record.epa_contacts = static_cast<int>(
+      std::count_if(contacts.begin(), contacts.end(), [](const Contact& c) { return c.used_epa; }));
+}
+
+void Simulation::Impl::respond() {
+  rows.clear();
+  for (std::size_t f = 0; f < roots.size(); ++f) {
+    const int cell = geometry.filopodia[f].cell - 1;
+    roots[f].append_rows(model.body(cell), model.chain(static_cast<int>(f)), static_cast<int>(f),
+                         rows);
+  }
+  record.equality_rows = static_cast<int>(rows.size());
+  append_contact_rows(contacts, model, scene.solver.contact_distance_um, rows);
+  record.contacts = static_cast<int>(rows.size()) - record.equality_rows;
+  impulse.resize(0);
+  violation_after.resize(0);
+  if (rows.empty()) return;
+
+  const Compliance compliance(rows, model.components(), scene.info.time_step_s);
+  const LcpProblem problem = make_lcp_problem(rows, compliance.matrix());
+  impulse = scene.solver.warm_start ? memory.starting_impulse(rows) : VecX();
+  const PgsResult result = solve_pgs(problem, pgs, impulse);
+  if (result.outcome == PgsOutcome::not_finite) {
+    throw NumericalError("step " + std::to_string(step) +
+                         ": NaN or Inf in the constraint problem of " +
+                         cells_of(components_of(rows, result.involved_rows)));
+  }
+  compliance.apply_correction(impulse, model.components());
+  memory.remember(rows, impulse);
+  violation_after = violations(problem, impulse);
+
+  record.pgs_iterations = result.iterations;
+  record.pgs_residual_um = result.residual_um;
+  record.pgs_converged = result.converged();
+  if (result.outcome == PgsOutcome::infeasible) {
+    record.infeasible = true;
+    record.infeasible_cells = cells_of(components_of(rows, result.involved_rows));
+    if (!warned_infeasible) {
+      log_warning("step " + std::to_string(step) + ": the constraints cannot all be met (" +
+                  record.infeasible_cells +
+                  "): cores driven into each other or a filopodium trapped; the run goes on "
+                  "with the best forces found, and steps.csv counts such steps");
+      warned_infeasible = true;
+    }
+  } else if (!result.converged() && !warned_unconverged) {
+    log_warning("step " + std::to_string(step) + ": projected Gauss-Seidel stopped at " +
+                std::to_string(result.iterations) + " sweeps with residual " +
+                std::to_string(result.residual_um) + " um (counted in run.json)");
+    warned_unconverged = true;
+  }
+  const double h = scene.info.time_step_s;
+  for (std::size_t i = static_cast<std::size_t>(record.equality_rows); i < rows.size(); ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    const double gap = violation_after[r] + scene.solver.contact_distance_um;
+    record.max_penetration_um = std::max(record.max_penetration_um, -gap);
+    record.total_normal_force_pn += impulse[r] / h;
+  }
+}
+
+void Simulation::Impl::finish_record() {
+  for (std::size_t f = 0; f < roots.size(); ++f) {
+    const int cell = geometry.filopodia[f].cell - 1;
+    record.max_attachment_error_um =
+        std::max(record.max_attachment_error_um,
+                 roots[f].position_error_um(model.body(cell), model.chain(static_cast<int>(f))));
+  }
+  for (Component* c : model.components()) {
+    record.kinetic_energy += c->kinetic_energy();
+    record.elastic_energy += c->elastic_energy();
+  }
+}
+
+std::string Simulation::Impl::component_name(int id) const {
+  const int cells = model.body_count();
+  if (id < cells)
+    return "cell" + std::to_string(geometry.cells[static_cast<std::size_t>(id)].label);
+  if (id < cells + model.chain_count()) {
+    const FilopodiumGeometry& f = geometry.filopodia[static_cast<std::size_t>(id - cells)];
+    return "cell" + std::to_string(f.cell) + ".fil" + std::to_string(f.label);
+  }
+  const int obstacle = id - cells - model.chain_count();
+  if (obstacle < static_cast<int>(scene.obstacles.size())) {
+    return "obstacle" + std::to_string(obstacle + 1);
+  }
+  return "walls";
+}
+
+std::string Simulation::Impl::cells_of(const std::vector<int>& components) const {
+  std::vector<int> cells;
+  for (int id : components) {
+    int cell = -1;
+    if (id < model.body_count())
+      cell = id;
+    else if (id < model.body_count() + model.chain_count())
+      cell = geometry.filopodia[static_cast<std::size_t>(id - model.body_count())].cell - 1;
+    if (cell >= 0 && std::find(cells.begin(), cells.end(), cell) == cells.end())
+      cells.push_back(cell);
+  }
+  std::sort(cells.begin(), cells.end());
+  std::string out;
+  for (int c : cells) {
+    if (!out.empty()) out += ", ";
+    out += "cell " + std::to_string(c + 1) + " (\"" +
+           scene.cells[static_cast<std::size_t>(c)].name + "\")";
+  }
+  return out.empty() ? "static obstacles" : out;
+}
+
+Simulation::Simulation(const Scene& scene, const Geometry& geometry)
+    : impl_(std::make_unique<Impl>(scene, geometry)) {}
+
+Simulation::~Simulation() = default;
+
+const StepRecord& Simulation::step() {
+  Impl& s = *impl_;
+  ++s.step;
+  s.record = StepRecord{};
+  s.record.step = s.step;
+  const int spf = s.scene.info.steps_per_frame;
+  s.record.frame = static_cast<int>((s.step + spf - 1) / spf);
+  s.record.time_s = s.step * s.scene.info.time_step_s;
+  s.drive();
+  Stopwatch clock;
+  s.free_motion();
+  s.record.ms_dynamics = 1e3 * clock.seconds();
+  clock.restart();
+  s.detect();
+  s.record.ms_detection = 1e3 * clock.seconds();
+  clock.restart();
+  s.respond();
+  s.record.ms_response = 1e3 * clock.seconds();
+  s.seconds_dynamics += s.record.ms_dynamics / 1e3;
+  s.seconds_detection += s.record.ms_detection / 1e3;
+  s.seconds_response += s.record.ms_response / 1e3;
+  s.finish_record();
+  s.totals.add(s.record, s.scene.solver.max_iterations);
+  return s.record;
+}
+
+const StepRecord& Simulation::last_step() const { return impl_->record; }
+const MechanicsTotals& Simulation::totals() const { return impl_->totals; }
+
+Frame Simulation::frame(int index) const {
+  const Impl& s = *impl_;
+  Frame f;
+  f.index = index;
+  f.time_s = s.step * s.scene.info.time_step_s;
+  const double frame_time = static_cast<double>(s.step) / s.scene.info.steps_per_frame;
+  for (int c = 0; c < s.model.body_count(); ++c) {
+    f.body_positions.push_back(s.model.body(c).positions());
+    f.core_centers_um.push_back(s.trajectories[static_cast<std::size_t>(c)].at_frame(frame_time));
+  }
+  for (int i = 0; i < s.model.chain_count(); ++i) {
+    f.filopodium_positions.push_back(s.model.chain(i).positions());
+    f.filopodium_rotations.push_back(s.model.chain(i).rotations());
+    const bool on = s.scene.effects.tip_forces &&
+                    s.geometry.filopodia[static_cast<std::size_t>(i)].tip_force.present;
+    f.tip_forces_pn.push_back(
+        on ? s.tip_forces[static_cast<std::size_t>(i)].force_during_frame(std::max(0, index - 1))
+           : Vec3::Zero());
+  }
+  return f;
+}
+
+std::vector<PairContacts> Simulation::contact_pairs() const {
+  const Impl& s = *impl_;
+  std::map<std::pair<int, int>, PairContacts> pairs;
+  const double h = s.scene.info.time_step_s;
+  for (std::size_t i = 0; i < s.contacts.size(); ++i) {
+    const Contact& c = s.contacts[i];
+    const auto row = static_cast<Eigen::Index>(s.rows.size() - s.contacts.size() + i);
+    PairContacts& p = pairs[{c.a.component, c.b.component}];
+    if (p.rows == 0) {
+      p.pair_class = to_string(c.pair_class);
+      p.a = s.component_name(c.a.component);
+      p.b = s.component_name(c.b.component);
+      p.min_gap_um = INFINITY;
+    }
+    ++p.rows;
+    if (s.impulse.size() > row) p.total_force_pn += s.impulse[row] / h;
+    const double gap = s.violation_after.size() > row
+                           ? s.violation_after[row] + s.scene.solver.contact_distance_um
+                           : c.gap_um;
+    p.min_gap_um = std::min(p.min_gap_um, gap);
+  }
+  std::vector<PairContacts> out;
+  for (auto& [key, p] : pairs) out.push_back(std::move(p));
+  return out;
+}
+
+const std::vector<Eigen::Index>& Simulation::core_nodes(int cell_index) const {
+  return impl_->model.body(cell_index).core_nodes();
+}
+
+int Simulation::mass_floored_nodes(int cell_index) const {
+  return impl_->model.body(cell_index).mass_floor_raised_count();
+}
+
+int Simulation::mass_floored_nodes_of_filopodium(int f) const {
+  return static_cast<int>(impl_->model.chain(f).floored_node_count());
+}
+
+VecX Simulation::von_mises_stress(int cell_index) const {
+  return impl_->model.body(cell_index).von_mises_stress();
+}
+
+bool Simulation::has_detection() const { return impl_->proximity != nullptr; }
+bool Simulation::has_response() const { return !impl_->roots.empty() || has_detection(); }
+
+double Simulation::seconds(const char* stage) const {
+  const std::string s(stage);
+  if (s == "mechanics.dynamics") return impl_->seconds_dynamics;
+  if (s == "mechanics.detection") return impl_->seconds_detection;
+  if (s == "mechanics.response") return impl_->seconds_response;
+  return 0.0;
+}
+
+}  // namespace filosim

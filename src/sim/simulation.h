@@ -1,0 +1,58 @@
+#pragma once
+// The stepper (paper Sect. 2.3; ARCHITECTURE.md, data flow "mechanics"): each step
+//   drivers   every core moves to its trajectory's position at the end of the step, every tip
+//             force takes its schedule's value;
+//   dynamics  free motion of every component alone (in parallel);
+//   detection proximity on the free positions (only with effects.collisions);
+//   response  root and contact rows, W = h Σ H A⁻¹ Hᵀ, projected Gauss–Seidel, correction
+//             (only when there are rows).
+// Non-convergence and infeasible steps are recorded (and logged, naming the cells) and the run
+// goes on with the best λ found; numerical failure (a factorisation, NaN) throws.
+#include <memory>
+#include <vector>
+
+#include "geometry/cell_geometry.h"
+#include "geometry/frame.h"
+#include "scene/scene.h"
+#include "sim/step_record.h"
+
+namespace filosim {
+
+class Simulation {
+ public:
+  Simulation(const Scene& scene, const Geometry& geometry);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Advances one step and returns what it did.
+  const StepRecord& step();
+  const StepRecord& last_step() const;
+  const MechanicsTotals& totals() const;
+
+  /// The current state as output frame `index`.
+  Frame frame(int index) const;
+  /// The pairs of components in contact after the last step (contacts.csv).
+  std::vector<PairContacts> contact_pairs() const;
+
+  /// Per cell: its driven core nodes, and how many nodes the mass floor raised.
+  const std::vector<Eigen::Index>& core_nodes(int cell_index) const;
+  int mass_floored_nodes(int cell_index) const;
+  /// Per filopodium: how many of its nodes the floor raised.
+  int mass_floored_nodes_of_filopodium(int filopodium_index) const;
+  /// von Mises stress per tetrahedron of a cell at the current state [Pa].
+  VecX von_mises_stress(int cell_index) const;
+  /// Whether any stage of the constraint layer exists (rows can occur).
+  bool has_response() const;
+  bool has_detection() const;
+
+  /// Seconds spent per stage so far: mechanics.dynamics, mechanics.detection,
+  /// mechanics.response.
+  double seconds(const char* stage) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace filosim

@@ -1,0 +1,20 @@
+#include "sim/step_record.h"
+
+#include <algorithm>
+
+namespace filosim {
+
+void MechanicsTotals::add(const StepRecord& r, int max_iterations) {
+  ++steps;
+  contacts_total += r.contacts;
+  max_penetration_um = std::max(max_penetration_um, r.max_penetration_um);
+  max_attachment_error_um = std::max(max_attachment_error_um, r.max_attachment_error_um);
+  pgs_iterations_sum += r.pgs_iterations;
+  pgs_iterations_max = std::max(pgs_iterations_max, r.pgs_iterations);
+  steps_at_max_iterations +=
+      !r.pgs_converged && !r.infeasible && r.pgs_iterations >= max_iterations;
+  infeasible_steps += r.infeasible;
+  epa_contacts += r.epa_contacts;
+}
+
+}  // namespace filosim

@@ -1,0 +1,55 @@
+#pragma once
+// What one mechanical step did (OUTPUTS.md, steps.csv) and the run's totals (run.json
+// "mechanics").
+#include <string>
+#include <vector>
+
+namespace filosim {
+
+struct StepRecord {
+  long step = 0;          ///< from 1
+  int frame = 0;          ///< the frame the step leads to: ceil(step / steps_per_frame)
+  double time_s = 0.0;    ///< at the end of the step
+  int contacts = 0;       ///< contact rows
+  int equality_rows = 0;  ///< root rows
+  int pgs_iterations = 0;
+  double pgs_residual_um = 0.0;  ///< largest row residual at exit
+  bool pgs_converged = true;
+  bool infeasible = false;
+  std::string infeasible_cells;          ///< names of the cells an infeasible step involves
+  double max_penetration_um = 0.0;       ///< after the correction (linearised), >= 0
+  double max_attachment_error_um = 0.0;  ///< exact, after the correction
+  double total_normal_force_pn = 0.0;    ///< Σ λ/h over contacts
+  double kinetic_energy = 0.0;           ///< [pN·µm]
+  double elastic_energy = 0.0;           ///< [pN·µm]
+  double ms_dynamics = 0.0;
+  double ms_detection = 0.0;
+  double ms_response = 0.0;
+  int epa_contacts = 0;
+};
+
+struct MechanicsTotals {
+  long steps = 0;
+  long contacts_total = 0;
+  double max_penetration_um = 0.0;
+  double max_attachment_error_um = 0.0;
+  double pgs_iterations_sum = 0.0;
+  int pgs_iterations_max = 0;
+  long steps_at_max_iterations = 0;
+  long infeasible_steps = 0;
+  long epa_contacts = 0;
+
+  void add(const StepRecord& r, int max_iterations);
+  double pgs_iterations_mean() const { return steps > 0 ? pgs_iterations_sum / steps : 0.0; }
+};
+
+/// One row of contacts.csv: a pair of components in contact at the end of a frame.
+struct PairContacts {
+  std::string pair_class;  ///< body-body, body-filopodium, filopodium-filopodium, self, obstacle
+  std::string a, b;        ///< cell<k>, cell<k>.fil<label>, obstacle<i>, walls
+  int rows = 0;
+  double total_force_pn = 0.0;
+  double min_gap_um = 0.0;
+};
+
+}  // namespace filosim
