@@ -5,22 +5,19 @@
 #include <set>
 
 #include "geometry/closest_points.h"
+#include "geometry/surface_extraction.h"
+#include "geometry/tet_mesh_measures.h"
 #include "render/label_raster.h"
 #include "render_fixtures.h"
 
 namespace filosim {
 namespace {
 
-double mesh_volume(const TetMesh& m) {
-  double v = 0.0;
-  for (Eigen::Index t = 0; t < m.tets.cols(); ++t) {
-    Mat3 d;
-    for (int a = 0; a < 3; ++a) {
-      d.col(a) = m.rest_positions.col(m.tets(a + 1, t)) - m.rest_positions.col(m.tets(0, t));
-    }
-    v += d.determinant() / 6.0;
-  }
-  return v;
+// A cell with its boundary, which the tie rule measures depths against.
+CellGeometry cell_with_surface(int label, TetMesh mesh) {
+  CellGeometry c = test::make_cell(label, std::move(mesh));
+  c.surface = extract_surface(c.mesh);
+  return c;
 }
 
 VoxelGridGeometry grid(const Vec3& origin, double voxel, const Vec3i& size) {
@@ -35,8 +32,10 @@ TEST(LabelRaster, SphereVoxelVolumeWithinOnePercentOfTheMesh) {
   // R / v = 20 on an isotropic grid.
   const double radius = 4.0, voxel = 0.2;
   Geometry g;
-  g.cells.push_back(test::make_cell(1, test::ellipsoid_mesh(Vec3(5, 5, 5), Vec3::Constant(radius), 16)));
-  const LabelMasks m = rasterize_labels(g, rest_frame(g), grid(Vec3::Zero(), voxel, Vec3i(50, 50, 50)));
+  g.cells.push_back(
+      cell_with_surface(1, test::ellipsoid_mesh(Vec3(5, 5, 5), Vec3::Constant(radius), 16)));
+  const LabelMasks m =
+      rasterize_labels(g, rest_frame(g), grid(Vec3::Zero(), voxel, Vec3i(50, 50, 50)));
   long count = 0;
   for (auto l : m.cells.values()) count += l == 1;
   const double voxels = count * voxel * voxel * voxel;
@@ -47,11 +46,12 @@ TEST(LabelRaster, SphereVoxelVolumeWithinOnePercentOfTheMesh) {
 
 TEST(LabelRaster, FilopodiumVoxelsHugTheCentrelineAndSkipTheBody) {
   Geometry g;
-  g.cells.push_back(test::make_cell(1, test::box_mesh(Vec3(0, 0, 0), Vec3(2, 2, 2), Vec3i(2, 2, 2))));
+  g.cells.push_back(
+      cell_with_surface(1, test::box_mesh(Vec3(0, 0, 0), Vec3(2, 2, 2), Vec3i(2, 2, 2))));
   const Mat3X nodes = test::straight_nodes(Vec3(1, 1, 1.5), Vec3(1, 1, 5), 7);
   g.filopodia.push_back(test::make_filopodium(1, 1, 0, nodes, 0.3));
-  const double voxel = 0.1;
-  const VoxelGridGeometry gr = grid(Vec3::Zero(), voxel, Vec3i(30, 30, 60));
+  const double voxel = 0.05;  // r / v = 6
+  const VoxelGridGeometry gr = grid(Vec3::Zero(), voxel, Vec3i(60, 60, 120));
   const LabelMasks m = rasterize_labels(g, rest_frame(g), gr);
   long fil = 0;
   const double limit = 0.3 + voxel * std::sqrt(3.0);
@@ -62,21 +62,25 @@ TEST(LabelRaster, FilopodiumVoxelsHugTheCentrelineAndSkipTheBody) {
         if (m.filopodia[v] == 0) continue;
         ++fil;
         const Vec3 p = gr.origin_um + (Vec3(i, j, k).array() + 0.5).matrix() * voxel;
-        const double d = closest_segment_segment(p, p, nodes.col(0), nodes.col(nodes.cols() - 1)).distance;
+        const double d =
+            closest_segment_segment(p, p, nodes.col(0), nodes.col(nodes.cols() - 1)).distance;
         EXPECT_LE(d, limit);
         EXPECT_GT(p.z(), 2.0);  // not inside the body
         EXPECT_EQ(m.cells[v], 1);
       }
   // The tube outside the body: about π r² × 3 um (+ the rounded tip).
   const double expected = M_PI * 0.09 * 3.0 + 2.0 / 3.0 * M_PI * 0.027;
-  EXPECT_NEAR(fil * voxel * voxel * voxel, expected, 0.1 * expected);
+  EXPECT_NEAR(fil * voxel * voxel * voxel, expected, 0.05 * expected);
 }
 
 TEST(LabelRaster, TwoCellsOverlappingByAVoxelKeepOneOwnerEach) {
   Geometry g;
-  g.cells.push_back(test::make_cell(1, test::box_mesh(Vec3(0, 0, 0), Vec3(1.05, 1, 1), Vec3i(2, 2, 2))));
-  g.cells.push_back(test::make_cell(2, test::box_mesh(Vec3(0.95, 0, 0), Vec3(2, 1, 1), Vec3i(2, 2, 2))));
-  const LabelMasks m = rasterize_labels(g, rest_frame(g), grid(Vec3::Zero(), 0.1, Vec3i(20, 10, 10)));
+  g.cells.push_back(
+      cell_with_surface(1, test::box_mesh(Vec3(0, 0, 0), Vec3(1.05, 1, 1), Vec3i(2, 2, 2))));
+  g.cells.push_back(
+      cell_with_surface(2, test::box_mesh(Vec3(0.95, 0, 0), Vec3(2, 1, 1), Vec3i(2, 2, 2))));
+  const LabelMasks m =
+      rasterize_labels(g, rest_frame(g), grid(Vec3::Zero(), 0.1, Vec3i(20, 10, 10)));
   // Voxel centres at x = 0.95 .. 1.05 lie in both boxes: the one deeper inside keeps each.
   EXPECT_GT(m.tie_voxels, 0);
   const VoxelGridGeometry gr = grid(Vec3::Zero(), 0.1, Vec3i(20, 10, 10));
