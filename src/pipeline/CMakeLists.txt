@@ -3,6 +3,6 @@ filosim_add_module(pipeline
           internal/image_sink.cpp internal/label_sink.cpp internal/mechanics_log.cpp
           internal/mesh_sink.cpp internal/previews.cpp internal/run_report.cpp
   PUBLIC_DEPS filosim::scene filosim::io
-  PRIVATE_DEPS filosim::geometry filosim::sim filosim::render
+  PRIVATE_DEPS filosim::geometry filosim::sim filosim::render filosim::collision
                ext::bullet ext::cholmod ext::openblas ext::fftw ext::tiff ext::nlohmann_json
                ext::tbb)

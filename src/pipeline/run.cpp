@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "collision/contact_vtk.h"
 #include "common/interrupt.h"
 #include "common/log.h"
 #include "common/progress.h"
@@ -88,6 +89,13 @@ void Run::advance_to(int index) {
     progress_->update(index - 1, "step " + std::to_string(r.step) + "/" + std::to_string(steps));
   }
   log_->frame_contacts(index, sim_->contact_pairs());
+  if (plans(plan_, "output.contacts")) {
+    ScopedStage stage(clock_, "output.contacts");
+    AtomicFile file(options_.output_folder / "meshes" /
+                    ("contacts_" + context_->frame_number(index) + ".vtk"));
+    write_contacts_vtk(file.temp_path().string(), sim_->last_contacts());
+    file.commit();
+  }
 }
 
 Frame Run::frame(int index) const {

@@ -40,6 +40,7 @@ std::vector<std::string> plan_stages(const Scene& s) {
   if (o.labels) plan.push_back("output.labels");
   if (o.meshes) plan.push_back("output.meshes");
   if (o.phantom) plan.push_back("output.phantom");
+  if (o.contacts && e.mechanics && e.collisions.any()) plan.push_back("output.contacts");
   if (o.previews && (o.images || scene_writes_masks(s))) plan.push_back("output.previews");
   return plan;
 }

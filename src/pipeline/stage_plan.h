@@ -11,7 +11,8 @@ namespace filosim {
 
 /// Stage names (OUTPUTS.md, run.json): geometry, mechanics.dynamics, mechanics.detection,
 /// mechanics.response, texture, phantom, optics.blur, optics.illumination, optics.camera,
-/// output.images, output.labels, output.meshes, output.phantom, output.previews.
+/// output.images, output.labels, output.meshes, output.phantom, output.contacts,
+/// output.previews.
 std::vector<std::string> plan_stages(const Scene& scene);
 
 /// True if `name` is in the plan.

@@ -270,6 +270,7 @@ struct OutputSpec {
   bool meshes = false;
   bool previews = true;
   bool phantom = false;
+  bool contacts = false;  ///< debug: a VTK file of contact points and normals per frame
   std::string sequence = "01";
   bool operator==(const OutputSpec&) const = default;
 };

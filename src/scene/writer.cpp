@@ -228,7 +228,8 @@ std::string write_resolved_scene(const Scene& s) {
   const OutputSpec& o = s.output;
   out << "\n[output]\nimages = " << boolean(o.images) << "\nlabels = " << boolean(o.labels)
       << "\nmeshes = " << boolean(o.meshes) << "\npreviews = " << boolean(o.previews)
-      << "\nphantom = " << boolean(o.phantom) << "\nsequence = " << str(o.sequence) << "\n";
+      << "\nphantom = " << boolean(o.phantom) << "\ncontacts = " << boolean(o.contacts)
+      << "\nsequence = " << str(o.sequence) << "\n";
   return out.str();
 }
 

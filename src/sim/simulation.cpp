@@ -308,6 +308,8 @@ std::vector<PairContacts> Simulation::contact_pairs() const {
   return out;
 }
 
+const std::vector<Contact>& Simulation::last_contacts() const { return impl_->contacts; }
+
 const std::vector<Eigen::Index>& Simulation::core_nodes(int cell_index) const {
   return impl_->model.body(cell_index).core_nodes();
 }

@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "collision/contact.h"
 #include "geometry/cell_geometry.h"
 #include "geometry/frame.h"
 #include "scene/scene.h"
@@ -34,6 +35,8 @@ class Simulation {
   Frame frame(int index) const;
   /// The pairs of components in contact after the last step (contacts.csv).
   std::vector<PairContacts> contact_pairs() const;
+  /// The contacts the last step's detection found (at the free positions).
+  const std::vector<Contact>& last_contacts() const;
 
   /// Per cell: its driven core nodes, and how many nodes the mass floor raised.
   const std::vector<Eigen::Index>& core_nodes(int cell_index) const;

@@ -131,6 +131,7 @@ labels = true
 meshes = true
 previews = false
 phantom = true
+contacts = true
 sequence = "02"
 )";
 

@@ -139,6 +139,10 @@ void read_output(TableReader& root, Scene& scene, bool* images_given) {
   o.meshes = t.boolean_or("meshes", false);
   o.previews = t.boolean_or("previews", true);
   o.phantom = t.boolean_or("phantom", false);
+  o.contacts = t.boolean_or("contacts", false);
+  if (o.contacts && !scene.effects.collisions.any()) {
+    t.warning("contacts", "is set but effects.collisions is empty: there are no contacts");
+  }
   if (auto sequence = t.string("sequence")) {
     bool ok = !sequence->empty();
     for (char c : *sequence)
