@@ -128,12 +128,15 @@ int dispatch(int argc, char** argv) {
     return kOk;
   }
   if (command == "--help" || command == "-h" || command == "help") {
-    if (!rest.empty() && rest[0] == "run") {
+    if (rest.empty()) {
+      std::cout << kUsage;
+    } else if (rest.size() == 1 && rest[0] == "run") {
       std::cout << run_command().options;
-    } else if (!rest.empty() && rest[0] == "validate") {
+    } else if (rest.size() == 1 && rest[0] == "validate") {
       std::cout << validate_command().options;
     } else {
-      std::cout << kUsage;
+      std::cerr << "filosim: no help on '" << rest[0] << "': the commands are run and validate\n";
+      return kBadInput;
     }
     return kOk;
   }
