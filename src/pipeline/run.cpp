@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "collision/contact_vtk.h"
 #include "common/interrupt.h"
@@ -38,9 +39,10 @@ class Run {
   void advance_to(int frame);
   Frame frame(int index) const;
   void consume(const Frame& frame);
-  void finish();
+  void close_files();
+  void abandon(int frames_done, bool files_closed, const std::optional<std::string>& error);
   nlohmann::json report(bool complete, int frames_done);
-  void write_report(bool complete, int frames_done);
+  void write_report(bool complete, int frames_done, const std::optional<std::string>& error);
 
   const Scene& scene_;
   const RunOptions& options_;
@@ -66,16 +68,20 @@ Run::Run(const Scene& scene, const RunOptions& options, int threads)
     geometry_ = build_geometry(scene);
   }
   if (scene.effects.mechanics) sim_ = std::make_unique<Simulation>(scene, geometry_);
-  // Everything that can reject the input has run: only now is anything written.
-  prepare_output_folder(options.output_folder);
   context_ =
       std::make_unique<RunContext>(RunContext{scene, geometry_, options.output_folder, clock_});
-  write_file_atomically(options.output_folder / "scene.resolved.toml",
-                        [&](std::ostream& o) { o << write_resolved_scene(scene); });
-  if (sim_) log_ = std::make_unique<MechanicsLog>(*context_, scene.effects.collisions.any());
+  // The sinks write nothing when made, but can still reject the input (a PSF file that is no
+  // TIFF): they are made before the output folder is touched.
   if (plans(plan_, "output.labels")) labels_ = std::make_unique<LabelSink>(*context_);
   if (plans(plan_, "texture")) images_ = std::make_unique<ImageSink>(*context_);
   if (plans(plan_, "output.meshes")) meshes_ = std::make_unique<MeshSink>(*context_);
+  // Ctrl-C while the geometry was built: stop before anything is written.
+  check_interrupt();
+  // Everything that can reject the input has run: only now is anything written.
+  prepare_output_folder(options.output_folder);
+  write_file_atomically(options.output_folder / "scene.resolved.toml",
+                        [&](std::ostream& o) { o << write_resolved_scene(scene); });
+  if (sim_) log_ = std::make_unique<MechanicsLog>(*context_, scene.effects.collisions.any());
   progress_ = std::make_unique<Progress>("filosim", scene.info.frames, options.progress);
 }
 
@@ -122,6 +128,7 @@ void Run::consume(const Frame& f) {
 
 void Run::execute() {
   int done = 0;
+  bool files_closed = false;
   try {
     for (int k = 0; k < scene_.info.frames; ++k) {
       check_interrupt();
@@ -130,23 +137,45 @@ void Run::execute() {
       done = k + 1;
       progress_->update(done);
     }
-    finish();
+    close_files();
+    files_closed = true;
+    if (plans(plan_, "output.previews")) {
+      write_previews(*context_, images_ ? images_->kept_frames() : std::map<int, VolumeU16>{},
+                     labels_ ? labels_->kept_masks() : std::map<int, LabelMasks>{});
+    }
   } catch (const Interrupted&) {
-    progress_->finish();
-    write_report(false, done);
+    abandon(done, files_closed, std::nullopt);
+    throw;
+  } catch (const std::exception& e) {
+    abandon(done, files_closed, std::string(e.what()));
     throw;
   }
   progress_->finish();
-  write_report(true, done);
+  write_report(true, done, std::nullopt);
 }
 
-void Run::finish() {
+// The files that cover the whole run (steps.csv, contacts.csv, man_track.txt, filopodia.json,
+// tracks.csv, cells.pvd); each sink's finish may be called again.
+void Run::close_files() {
   if (log_) log_->finish();
   if (labels_) labels_->finish();
   if (meshes_) meshes_->finish();
-  if (plans(plan_, "output.previews")) {
-    write_previews(*context_, images_ ? images_->kept_frames() : std::map<int, VolumeU16>{},
-                   labels_ ? labels_->kept_masks() : std::map<int, LabelMasks>{});
+}
+
+// A run that stops early (Ctrl-C, a failure) still leaves a consistent folder: the per-run
+// files cover the frames written, and run.json says the run is incomplete and why. Nothing here
+// may replace the exception that stopped the run.
+void Run::abandon(int frames_done, bool files_closed, const std::optional<std::string>& error) {
+  progress_->finish();
+  try {
+    if (!files_closed) close_files();
+  } catch (const std::exception& e) {
+    log_error(std::string("while closing the files of a stopped run: ") + e.what());
+  }
+  try {
+    write_report(false, frames_done, error);
+  } catch (const std::exception& e) {
+    log_error(std::string("cannot write run.json: ") + e.what());
   }
 }
 
@@ -172,40 +201,20 @@ nlohmann::json Run::report(bool complete, int frames_done) {
       mesh["filopodia"][f]["mass_floored_nodes"] =
           sim_->mass_floored_nodes_of_filopodium(static_cast<int>(f));
     }
-    const MechanicsTotals& t = sim_->totals();
-    r["mechanics"] = {{"steps", t.steps},
-                      {"contacts_total", t.contacts_total},
-                      {"max_penetration_um", t.max_penetration_um},
-                      {"max_attachment_error_um", t.max_attachment_error_um},
-                      {"pgs_iterations_mean", t.pgs_iterations_mean()},
-                      {"pgs_iterations_max", t.pgs_iterations_max},
-                      {"steps_at_max_iterations", t.steps_at_max_iterations},
-                      {"infeasible_steps", t.infeasible_steps},
-                      {"epa_contacts", t.epa_contacts}};
+    r["mechanics"] = mechanics_report(sim_->totals());
   }
   r["mesh"] = mesh;
   nlohmann::json images = images_ ? images_->images_report() : nlohmann::json::object();
-  if (labels_) images["mask_tie_voxels"] = labels_->tie_voxels();
+  if (labels_ && scene_writes_masks(scene_)) images["mask_tie_voxels"] = labels_->tie_voxels();
   if (images_) r["texture"] = images_->texture_report();
   if (!images.empty()) r["images"] = images;
-  double phases[5] = {0, 0, 0, 0, 0};  // geometry, mechanics, texture, optics, output
-  for (const auto& [name, s] : clock_.stats()) {
-    const int phase = name == "geometry"                       ? 0
-                      : name.rfind("mechanics", 0) == 0        ? 1
-                      : name == "texture" || name == "phantom" ? 2
-                      : name.rfind("optics", 0) == 0           ? 3
-                                                               : 4;
-    // Finer splits ("optics.camera.integration") are already inside their parent stage.
-    if (std::count(name.begin(), name.end(), '.') <= 1) phases[phase] += s.seconds;
-  }
-  r["wall_seconds"] = {{"total", total_.seconds()}, {"geometry", phases[0]},
-                       {"mechanics", phases[1]},    {"texture", phases[2]},
-                       {"optics", phases[3]},       {"output", phases[4]}};
+  r["wall_seconds"] = wall_seconds_report(clock_, total_.seconds());
   return r;
 }
 
-void Run::write_report(bool complete, int frames_done) {
-  const nlohmann::json r = report(complete, frames_done);
+void Run::write_report(bool complete, int frames_done, const std::optional<std::string>& error) {
+  nlohmann::json r = report(complete, frames_done);
+  if (error) r["error"] = *error;
   write_file_atomically(options_.output_folder / "run.json",
                         [&](std::ostream& o) { o << r.dump(2) << '\n'; });
 }
@@ -213,6 +222,8 @@ void Run::write_report(bool complete, int frames_done) {
 }  // namespace
 
 void run_pipeline(const Scene& scene, const RunOptions& options) {
+  // A bad -o is bad input: said now, not after the geometry is built.
+  check_output_folder(options.output_folder);
   const int requested = options.threads.value_or(scene.solver.threads);
   const int threads = requested > 0 ? requested : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,

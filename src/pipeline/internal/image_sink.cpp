@@ -5,6 +5,7 @@
 #include "common/stopwatch.h"
 #include "io/tiff.h"
 #include "render/camera.h"
+#include "render/label_raster.h"
 #include "render/phantom_grid.h"
 #include "render/snr.h"
 
@@ -25,7 +26,7 @@ ImageSink::ImageSink(const RunContext& c) : context_(c) {
   {
     Stopwatch clock;
     texture_ = std::make_unique<Texture>(c.geometry, s.texture, s.info.seed);
-    c.clock.add("texture", clock.seconds());
+    c.clock.add_overhead("texture", clock.seconds());  // seeding: once, not a frame
   }
   renderer_ =
       std::make_unique<PhantomRenderer>(*texture_, phantom_grid_geometry(s.info, s.microscope));
@@ -55,7 +56,15 @@ void ImageSink::consume(const Frame& frame, const VolumeU16* cell_mask) {
   if (!microscope_) return;
   std::copy(phantom.values().begin(), phantom.values().end(), scratch_.data());
   microscope_->image(scratch_, static_cast<std::uint64_t>(frame.index), grey_);
-  if (frame.index == 0 && cell_mask != nullptr) snr_frame0_ = ctc_snr(grey_, *cell_mask);
+  if (frame.index == 0) {
+    // The CTC's SNR needs the cell masks: made here when the labels are not written.
+    if (cell_mask != nullptr) {
+      snr_frame0_ = ctc_snr(grey_, *cell_mask);
+    } else {
+      snr_frame0_ =
+          ctc_snr(grey_, rasterize_labels(context_.geometry, frame, context_.output_grid()).cells);
+    }
+  }
   {
     ScopedStage stage(context_.clock, "output.images");
     const TiffStackInfo info{grey_.dims(), s.microscope.voxel_size_um, s.info.frame_interval_s};

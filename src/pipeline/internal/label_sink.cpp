@@ -32,11 +32,8 @@ nlohmann::json point(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
 }  // namespace
 
 LabelSink::LabelSink(const RunContext& c) : context_(c), masks_on_(scene_writes_masks(c.scene)) {
-  const Scene& s = c.scene;
   if (masks_on_) {
-    grid_.origin_um = s.info.domain_min_um;
-    grid_.voxel_size_um = s.microscope.voxel_size_um;
-    grid_.size = s.microscope.size;
+    grid_ = c.output_grid();
     tracks_.emplace(static_cast<int>(c.geometry.cells.size()));
   }
   filopodia_ = nlohmann::json::array();
@@ -78,7 +75,9 @@ void LabelSink::write_masks(const Frame& frame) {
   const std::string n = context_.frame_number(frame.index);
   write_tiff_stack(gt / "SEG" / ("man_seg" + n + ".tif"), tracked.values(), info);
   write_tiff_stack(gt / "TRA" / ("man_track" + n + ".tif"), tracked.values(), info);
-  write_tiff_stack(gt / "FIL" / ("fil" + n + ".tif"), masks_->filopodia.values(), info);
+  if (!context_.geometry.filopodia.empty()) {
+    write_tiff_stack(gt / "FIL" / ("fil" + n + ".tif"), masks_->filopodia.values(), info);
+  }
   const int last = context_.scene.info.frames - 1;
   if (frame.index == 0 || frame.index == last / 2 || frame.index == last) {
     kept_[frame.index] = LabelMasks{tracked, masks_->filopodia, masks_->tie_voxels};
@@ -114,15 +113,17 @@ void LabelSink::record_tracks(const Frame& frame) {
 }
 
 void LabelSink::finish() {
-  ScopedStage stage(context_.clock, "output.labels");
+  ScopedStage stage(context_.clock, "output.labels", false);
   const auto gt = context_.ground_truth_folder();
   if (tracks_) {
     write_file_atomically(gt / "TRA" / "man_track.txt",
                           [&](std::ostream& o) { o << tracks_->man_track_text(); });
   }
-  write_file_atomically(gt / "FIL" / "filopodia.json", [&](std::ostream& o) {
-    o << nlohmann::json{{"filopodia", filopodia_}}.dump(1) << '\n';
-  });
+  if (!context_.geometry.filopodia.empty()) {
+    write_file_atomically(gt / "FIL" / "filopodia.json", [&](std::ostream& o) {
+      o << nlohmann::json{{"filopodia", filopodia_}}.dump(1) << '\n';
+    });
+  }
   write_file_atomically(context_.out / "tracks.csv",
                         [&](std::ostream& o) { o << tracks_csv_.str(); });
 }

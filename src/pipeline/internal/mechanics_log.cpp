@@ -36,6 +36,7 @@ void MechanicsLog::frame_contacts(int frame, const std::vector<PairContacts>& pa
 }
 
 void MechanicsLog::finish() {
+  if (!steps_.is_open()) return;  // already finished (a failed run closes what it can)
   steps_.close();
   if (!steps_) throw std::runtime_error("error while writing steps.csv");
   steps_file_->commit();

@@ -16,6 +16,7 @@ class MechanicsLog {
   MechanicsLog(const RunContext& context, bool contacts);
   void step(const StepRecord& r);
   void frame_contacts(int frame, const std::vector<PairContacts>& pairs);
+  /// Closes and renames both files (once; later calls do nothing).
   void finish();
 
  private:

@@ -63,7 +63,7 @@ void MeshSink::consume(const Frame& frame, const std::vector<std::vector<Eigen::
 }
 
 void MeshSink::finish() {
-  ScopedStage stage(context_.clock, "output.meshes");
+  ScopedStage stage(context_.clock, "output.meshes", false);
   write_pvd(context_.out / "meshes" / "cells.pvd", datasets_);
 }
 

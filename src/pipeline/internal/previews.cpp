@@ -83,7 +83,9 @@ void write_previews(const RunContext& c, const std::map<int, VolumeU16>& frames,
     }
     const VolumeU16& first = labels.begin()->second.cells;
     write_set(c, "labels_", cells, first.dims(), first.voxel_size_um(), true);
-    write_set(c, "filopodia_", filopodia, first.dims(), first.voxel_size_um(), true);
+    if (!c.geometry.filopodia.empty()) {
+      write_set(c, "filopodia_", filopodia, first.dims(), first.voxel_size_um(), true);
+    }
   }
 }
 

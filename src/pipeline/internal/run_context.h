@@ -6,6 +6,7 @@
 
 #include "geometry/cell_geometry.h"
 #include "pipeline/stage_clock.h"
+#include "render/phantom_grid.h"
 #include "scene/scene.h"
 
 namespace filosim::pipeline_internal {
@@ -21,6 +22,10 @@ struct RunContext {
     char buffer[16];
     std::snprintf(buffer, sizeof buffer, scene.info.frames > 1000 ? "%04d" : "%03d", frame);
     return buffer;
+  }
+  /// The grid of the frames and masks: domain.min, microscope.voxel_size, microscope.size.
+  VoxelGridGeometry output_grid() const {
+    return {scene.info.domain_min_um, scene.microscope.voxel_size_um, scene.microscope.size};
   }
   std::filesystem::path sequence_folder() const { return out / scene.output.sequence; }
   std::filesystem::path ground_truth_folder() const {

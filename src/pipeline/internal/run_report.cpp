@@ -1,5 +1,7 @@
 #include "pipeline/internal/run_report.h"
 
+#include <algorithm>
+
 #include "common/version.h"
 #include "io/sha256.h"
 #include "pipeline/provenance.h"
@@ -67,6 +69,33 @@ nlohmann::json stage_report(const StageClock& clock) {
     out[name] = {{"calls", s.calls}, {"seconds", s.seconds}};
   }
   return out;
+}
+
+nlohmann::json mechanics_report(const MechanicsTotals& t) {
+  return {{"steps", t.steps},
+          {"contacts_total", t.contacts_total},
+          {"max_penetration_um", t.max_penetration_um},
+          {"max_attachment_error_um", t.max_attachment_error_um},
+          {"pgs_iterations_mean", t.pgs_iterations_mean()},
+          {"pgs_iterations_max", t.pgs_iterations_max},
+          {"steps_at_max_iterations", t.steps_at_max_iterations},
+          {"infeasible_steps", t.infeasible_steps},
+          {"epa_contacts", t.epa_contacts}};
+}
+
+nlohmann::json wall_seconds_report(const StageClock& clock, double total_s) {
+  double phases[5] = {0, 0, 0, 0, 0};  // geometry, mechanics, texture, optics, output
+  for (const auto& [name, s] : clock.stats()) {
+    const int phase = name == "geometry"                       ? 0
+                      : name.rfind("mechanics", 0) == 0        ? 1
+                      : name == "texture" || name == "phantom" ? 2
+                      : name.rfind("optics", 0) == 0           ? 3
+                                                               : 4;
+    // Finer splits ("optics.camera.integration") are already inside their parent stage.
+    if (std::count(name.begin(), name.end(), '.') <= 1) phases[phase] += s.seconds;
+  }
+  return {{"total", total_s},     {"geometry", phases[0]}, {"mechanics", phases[1]},
+          {"texture", phases[2]}, {"optics", phases[3]},   {"output", phases[4]}};
 }
 
 }  // namespace filosim::pipeline_internal

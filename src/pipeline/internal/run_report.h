@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pipeline/internal/run_context.h"
+#include "sim/step_record.h"
 
 namespace filosim::pipeline_internal {
 
@@ -13,5 +14,10 @@ nlohmann::json run_header(const RunContext& context, int threads);
 nlohmann::json mesh_report(const Geometry& geometry);
 /// stages: { name: { calls, seconds } } for every stage in the clock.
 nlohmann::json stage_report(const StageClock& clock);
+/// mechanics: the step totals.
+nlohmann::json mechanics_report(const MechanicsTotals& totals);
+/// wall_seconds: `total_s` and the stages' seconds summed per phase (geometry, mechanics,
+/// texture, optics, output).
+nlohmann::json wall_seconds_report(const StageClock& clock, double total_s);
 
 }  // namespace filosim::pipeline_internal
