@@ -45,11 +45,10 @@ if(FILOSIM_SANITIZE)
 endif()
 
 # The modules, in dependency order (ARCHITECTURE.md, "Modules"): nothing reaches upward.
-set(FILOSIM_MODULES common scene geometry mechanics collision sim rigid render io pipeline)
+# rigid/ (Bullet's rigid-body baseline) joins the list with its own issue.
+set(FILOSIM_MODULES common scene geometry mechanics collision sim render io pipeline)
 foreach(module IN LISTS FILOSIM_MODULES)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
-    add_subdirectory(src/${module})
-  endif()
+  add_subdirectory(src/${module})
 endforeach()
 add_subdirectory(src/app)
 add_subdirectory(tools/bench)
