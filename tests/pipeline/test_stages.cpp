@@ -17,6 +17,8 @@ namespace fs = std::filesystem;
 struct Variant {
   const char* name;
   SmallScene scene;
+  std::vector<std::string> built;   ///< stated here, not taken from plan_stages()
+  std::vector<std::string> absent;  ///< likewise
 };
 
 void PrintTo(const Variant& v, std::ostream* os) { *os << v.name; }
@@ -31,45 +33,82 @@ const char* kAllCollisions = R"(["body-body", "body-filopodium", "filopodium-fil
 
 std::vector<Variant> variants() {
   return {
-      {"mechanics_off", with([](SmallScene& s) { s.mechanics = false; })},
-      {"no_collisions", with([](SmallScene& s) { s.collisions = "[]"; })},
-      {"no_filopodia", with([](SmallScene& s) { s.filopodia_effect = false; })},
-      {"no_filopodia_no_images", with([](SmallScene& s) {
+      {"mechanics_off",
+       with([](SmallScene& s) { s.mechanics = false; }),
+       {"geometry", "texture", "phantom", "optics.camera", "output.images", "output.labels"},
+       {"mechanics.dynamics", "mechanics.detection", "mechanics.response"}},
+      {"no_collisions",
+       with([](SmallScene& s) { s.collisions = "[]"; }),
+       {"mechanics.dynamics", "mechanics.response"},
+       {"mechanics.detection", "output.contacts"}},
+      {"no_filopodia",
+       with([](SmallScene& s) { s.filopodia_effect = false; }),
+       {"mechanics.dynamics"},
+       {"mechanics.detection", "mechanics.response"}},
+      {"no_filopodia_no_images",
+       with([](SmallScene& s) {
          s.filopodia = 0;
          s.images = false;
-       })},
-      {"texture_off", with([](SmallScene& s) {
+       }),
+       {"output.labels", "output.previews"},
+       {"texture", "phantom", "optics.camera", "output.images", "mechanics.response"}},
+      {"texture_off",
+       with([](SmallScene& s) {
          s.texture = false;
          s.images = false;
-       })},
-      {"no_optics_meshes", with([](SmallScene& s) {
+       }),
+       {"output.labels", "output.previews"},
+       {"texture", "phantom", "optics.camera", "output.images"}},
+      {"no_optics_meshes",
+       with([](SmallScene& s) {
          s.optics = "[]";
          s.meshes = true;
-       })},
-      {"images_off_phantom_on", with([](SmallScene& s) {
+       }),
+       {"optics.camera", "output.images", "output.meshes"},
+       {"optics.blur", "optics.illumination"}},
+      {"images_off_phantom_on",
+       with([](SmallScene& s) {
          s.images = false;
          s.phantom = true;
-       })},
-      {"labels_off", with([](SmallScene& s) { s.labels = false; })},
-      {"only_labels_no_previews", with([](SmallScene& s) {
+       }),
+       {"texture", "phantom", "output.phantom", "output.previews"},
+       {"optics.camera", "output.images"}},
+      {"labels_off",
+       with([](SmallScene& s) { s.labels = false; }),
+       {"output.images"},
+       {"output.labels"}},
+      {"only_labels_no_previews",
+       with([](SmallScene& s) {
          s.texture = false;
          s.images = false;
          s.previews = false;
-       })},
-      {"no_voxel_grid_previews_on", with([](SmallScene& s) {
+       }),
+       {"output.labels"},
+       {"texture", "phantom", "output.images", "output.previews"}},
+      {"no_voxel_grid_previews_on",
+       with([](SmallScene& s) {
          // Labels without a grid write tracks and filopodia.json only; previews have nothing.
          s.texture = false;
          s.images = false;
          s.voxel_grid = false;
-       })},
-      {"contacts_without_collisions", with([](SmallScene& s) { s.contacts = true; })},
-      {"contacts_self_only", with([](SmallScene& s) {
+       }),
+       {"output.labels"},
+       {"texture", "output.previews"}},
+      {"contacts_without_collisions",
+       with([](SmallScene& s) { s.contacts = true; }),
+       {},
+       {"mechanics.detection", "output.contacts"}},
+      {"contacts_self_only",
+       with([](SmallScene& s) {
          s.collisions = R"(["self"])";
          s.contacts = true;
          s.images = false;
          s.texture = false;
-       })},
-      {"everything", with([](SmallScene& s) {
+       }),
+       {"mechanics.detection", "mechanics.response", "output.contacts"},
+       {"texture", "output.images"}},
+      {"everything",
+       with([](SmallScene& s) {
          s.cells = 2;
          s.collisions = kAllCollisions;
          s.optics = R"(["blur", "illumination", "background", "shot-noise", "dark-current",
@@ -77,7 +116,10 @@ std::vector<Variant> variants() {
          s.meshes = true;
          s.phantom = true;
          s.contacts = true;
-       })},
+       }),
+       {"mechanics.detection", "optics.blur", "optics.illumination", "output.meshes",
+        "output.phantom", "output.contacts", "output.previews"},
+       {}},
   };
 }
 
@@ -201,6 +243,8 @@ TEST_P(StagesOfARun, AreExactlyThePlannedOnesAndWriteOnlyWhatIsCalledFor) {
       run_small_scene(std::string("stages-") + GetParam().name, GetParam().scene);
   const nlohmann::json report = read_json(run.out / "run.json");
   EXPECT_EQ(report["complete"], true);
+  for (const std::string& b : GetParam().built) EXPECT_TRUE(report["stages"].contains(b)) << b;
+  for (const std::string& a : GetParam().absent) EXPECT_FALSE(report["stages"].contains(a)) << a;
   expect_planned_stages(run, report);
   expect_phases(run, report);
   EXPECT_EQ(files_under(run.out), documented_files(run.scene));
