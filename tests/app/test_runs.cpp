@@ -217,5 +217,21 @@ TEST(Examples, EachHasACommentHeaderAndValidatesCleanly) {
   EXPECT_GE(examples, 4);
 }
 
+// Each example runs to the end as a user would run it (they are small: seconds each).
+TEST(Examples, EachRunsToTheEnd) {
+  const fs::path folder = fs::path(FILOSIM_SOURCE_DIR) / "scenes" / "examples";
+  const fs::path outs = fresh_folder("examples");
+  for (const auto& e : fs::directory_iterator(folder)) {
+    if (e.path().extension() != ".toml") continue;
+    const fs::path out = outs / e.path().stem();
+    const ProcessResult r = run_filosim({"run", e.path().string(), "-o", out.string(), "--quiet"});
+    EXPECT_EQ(r.exit_code, 0) << e.path() << ": " << r.err;
+    ASSERT_TRUE(fs::exists(out / "run.json")) << e.path();
+    const nlohmann::json report = read_json(out / "run.json");
+    EXPECT_TRUE(report["complete"].get<bool>()) << e.path();
+    EXPECT_EQ(report["frames_written"], load_scene(e.path()).info.frames) << e.path();
+  }
+}
+
 }  // namespace
 }  // namespace filosim::test
