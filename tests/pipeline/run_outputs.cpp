@@ -10,9 +10,14 @@ namespace filosim::test {
 
 FinishedRun run_small_scene(const std::string& name, const SmallScene& s,
                             std::optional<int> threads) {
+  return run_scene_text(name, s.toml(), threads);
+}
+
+FinishedRun run_scene_text(const std::string& name, const std::string& toml,
+                           std::optional<int> threads) {
   FinishedRun run;
   const auto dir = fresh_folder(name);
-  run.scene_file = write_text(dir, "scene.toml", s.toml());
+  run.scene_file = write_text(dir, "scene.toml", toml);
   run.out = dir / "out";
   run.scene = load_scene(run.scene_file);
   RunOptions options;

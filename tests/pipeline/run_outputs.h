@@ -19,7 +19,11 @@ struct FinishedRun {
   Scene scene;
 };
 
-/// Writes `scene` into a fresh folder `name`, loads it and runs it into `name`/out.
+/// Writes `toml` into a fresh folder `name`, loads it and runs it into `name`/out.
+FinishedRun run_scene_text(const std::string& name, const std::string& toml,
+                           std::optional<int> threads = std::nullopt);
+
+/// The same for a SmallScene.
 FinishedRun run_small_scene(const std::string& name, const SmallScene& scene,
                             std::optional<int> threads = std::nullopt);
 

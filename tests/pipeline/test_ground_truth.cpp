@@ -74,5 +74,53 @@ TEST(Tracks, ACellThatLeavesAndComesBackContinuesUnderANewLabelWithItsParent) {
   EXPECT_NEAR(std::stod(rows[5][2]), 17.0, 1e-9);
 }
 
+// Two cells; the view is x in [0, 10] µm. Cell 1 stays in view. Cell 2 starts out of view
+// (core at x = 17 µm), comes in (frames 2–4, core at x = 11 and 8 µm), leaves (frames 5–7),
+// and comes back in frame 8: its first track starts late with no parent, its second has the
+// first as parent.
+const char* kEnteringCell = R"(format = 1
+[scene]
+seed = 6
+frames = 9
+steps_per_frame = 30
+domain = { min = ["0 um", "0 um", "0 um"], max = ["30 um", "10 um", "8 um"] }
+[effects]
+filopodia = false
+texture = false
+[materials.body]
+young = "10 kPa"
+poisson = 0.45
+rayleigh_mass = "0.1 1/s"
+rayleigh_stiffness = "0.1 s"
+[[cell]]
+material = "body"
+body = { center = ["3 um", "5 um", "4 um"], radius = "2 um", mesh_size = "1 um" }
+trajectory = { waypoints = [ { frame = 8, position = ["3 um", "5 um", "4 um"] } ] }
+[[cell]]
+material = "body"
+body = { center = ["17 um", "5 um", "4 um"], radius = "2 um", mesh_size = "1 um" }
+trajectory = { max_shift_per_step = "0.2 um", waypoints = [
+  { frame = 3, position = ["8 um", "5 um", "4 um"] },
+  { frame = 4, position = ["8 um", "5 um", "4 um"] },
+  { frame = 6, position = ["17 um", "5 um", "4 um"] },
+  { frame = 8, position = ["11 um", "5 um", "4 um"] } ] }
+[microscope]
+voxel_size = ["0.5 um", "0.5 um", "1 um"]
+size = [20, 20, 8]
+)";
+
+TEST(Tracks, ACellThatEntersLateStartsWithoutParentAndAReturnGetsTheNextLabel) {
+  const FinishedRun run = run_scene_text("entering-cell", kEnteringCell);
+  const std::vector<TiffStack> masks = read_masks(run, "TRA", "man_track");
+  std::vector<std::set<int>> present;
+  for (const TiffStack& m : masks) present.push_back(labels_in(m));
+  const std::string text = read_text(run.out / "01_GT" / "TRA" / "man_track.txt");
+  EXPECT_TRUE(ctc_consistent(text, present)) << text;
+  EXPECT_EQ(text, "1 0 8 0\n2 2 4 0\n3 8 8 2\n");
+  EXPECT_EQ(present[0], std::set<int>{1});
+  EXPECT_EQ(present[3], (std::set<int>{1, 2}));
+  EXPECT_EQ(present[8], (std::set<int>{1, 3}));
+}
+
 }  // namespace
 }  // namespace filosim::test
