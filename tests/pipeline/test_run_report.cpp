@@ -195,24 +195,34 @@ std::string without_timing_columns(const fs::path& steps_csv) {
   return out;
 }
 
+// Every file but run.json (times, thread count) and steps.csv's timing columns is the same,
+// byte for byte: frames, masks, phantom, meshes, previews, tracks, contacts, filopodia.json.
 TEST(Determinism, ByteIdenticalForOneAndTwoThreads) {
-  const SmallScene s = two_touching_cells();
+  SmallScene s = two_touching_cells();
+  s.phantom = true;
+  s.meshes = true;
+  s.contacts = true;
   const FinishedRun one = run_small_scene("threads-1", s, 1);
   const FinishedRun two = run_small_scene("threads-2", s, 2);
-  int compared = 0;
-  for (const auto& e : fs::recursive_directory_iterator(one.out)) {
-    const fs::path rel = fs::relative(e.path(), one.out);
-    if (e.path().extension() != ".tif") continue;
-    EXPECT_EQ(read_text(e.path()), read_text(two.out / rel)) << rel;
-    ++compared;
+  std::set<std::string> files_one, files_two;
+  for (const auto& e : fs::recursive_directory_iterator(two.out)) {
+    if (e.is_regular_file()) files_two.insert(fs::relative(e.path(), two.out).generic_string());
   }
-  EXPECT_EQ(compared, 4 * 3);  // frames, man_seg, man_track, fil
+  int tiffs = 0;
+  for (const auto& e : fs::recursive_directory_iterator(one.out)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = fs::relative(e.path(), one.out).generic_string();
+    files_one.insert(rel);
+    if (rel == "run.json" || rel == "steps.csv") continue;
+    EXPECT_TRUE(read_text(e.path()) == read_text(two.out / rel)) << rel << " differs";
+    if (e.path().extension() == ".tif") ++tiffs;
+  }
+  EXPECT_EQ(files_one, files_two);
+  EXPECT_EQ(tiffs, 5 * 3);  // frames, man_seg, man_track, fil, phantom
   EXPECT_EQ(without_timing_columns(one.out / "steps.csv"),
             without_timing_columns(two.out / "steps.csv"));
-  for (const char* text :
-       {"tracks.csv", "contacts.csv", "01_GT/FIL/filopodia.json", "01_GT/TRA/man_track.txt"}) {
-    EXPECT_EQ(read_text(one.out / text), read_text(two.out / text)) << text;
-  }
+  EXPECT_EQ(read_json(one.out / "run.json")["threads"], 1);
+  EXPECT_EQ(read_json(two.out / "run.json")["threads"], 2);
 }
 
 }  // namespace
