@@ -112,7 +112,7 @@ void BeamChain::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse)
   advance(step_, dv);
 }
 
-MatX BeamChain::compliance(const SparseRows& rows) const { return factor_.compliance(rows); }
+MatX BeamChain::compliance(const SparseRowMatrix& rows) const { return factor_.compliance(rows); }
 
 void BeamChain::advance(double h, const Matrix6X& velocity) {
   positions_ += h * velocity.topRows<3>();

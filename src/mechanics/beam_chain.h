@@ -41,11 +41,10 @@ class BeamChain final : public Component {
   StepStatus free_motion(double h) override;
   void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const override;
   void apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) override;
+  /// From the block factorisation, O(n) per row (BlockTridiagonalCholesky::compliance).
+  MatX compliance(const SparseRowMatrix& rows) const override;
   double kinetic_energy() const override;
   double elastic_energy() const override;
-
-  /// H A⁻¹ Hᵀ for rows H (k × dof_count()) from this step's factorisation.
-  MatX compliance(const SparseRows& rows) const;
 
   Eigen::Index node_count() const { return positions_.cols(); }
   const Mat3X& positions() const { return positions_; }

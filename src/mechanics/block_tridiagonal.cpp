@@ -98,7 +98,7 @@ MatX BlockTridiagonalCholesky::solve(const Eigen::Ref<const MatX>& b) const {
   return x;
 }
 
-MatX BlockTridiagonalCholesky::compliance(const SparseRows& rows) const {
+MatX BlockTridiagonalCholesky::compliance(const SparseRowMatrix& rows) const {
   assert(status_ == StepStatus::ok && rows.cols() == size());
   const Eigen::Index k = rows.rows(), n = block_count();
   // Hᵀ's entries grouped by block, in block order: (block, row within block, column of Y, value).
@@ -109,7 +109,7 @@ MatX BlockTridiagonalCholesky::compliance(const SparseRows& rows) const {
   std::vector<Entry> entries;
   entries.reserve(rows.nonZeros());
   for (Eigen::Index r = 0; r < k; ++r)
-    for (SparseRows::InnerIterator it(rows, r); it; ++it)
+    for (SparseRowMatrix::InnerIterator it(rows, r); it; ++it)
       entries.push_back({it.col() / 6, it.col() % 6, r, it.value()});
   std::sort(entries.begin(), entries.end(),
             [](const Entry& a, const Entry& b) { return a.block < b.block; });

@@ -12,9 +12,6 @@
 
 namespace filosim {
 
-/// Constraint rows in a chain's velocity space: k × 6n, each row a few non-zeros.
-using SparseRows = Eigen::SparseMatrix<double, Eigen::RowMajor>;
-
 /// A symmetric matrix of n×n blocks of 6×6: diagonal blocks D_i = A_ii and sub-diagonal blocks
 /// L_i = A_{i+1,i} (the super-diagonal ones are L_iᵀ); every other block is zero.
 class BlockTridiagonal {
@@ -59,7 +56,7 @@ class BlockTridiagonalCholesky {
   /// W = H A⁻¹ Hᵀ (k × k, symmetric positive semidefinite) for rows H (k × size()), as YᵀY with
   /// Y = 𝓛⁻¹Hᵀ. Y's blocks vanish before the first block any row touches, so the cost is one
   /// forward sweep from there: O((n − first) k), no backward sweep, no inverse.
-  MatX compliance(const SparseRows& rows) const;
+  MatX compliance(const SparseRowMatrix& rows) const;
 
  private:
   std::vector<Mat6> diagonal_;  // C_i

@@ -58,19 +58,14 @@ Compliance::Compliance(std::span<const ConstraintRow> rows, std::span<Component*
     if (!per_component_[c].rows.empty()) touched_.push_back(static_cast<int>(c));
   }
 
-  // Each component alone: H_c, X_c = A_c⁻¹ H_cᵀ, W_c = h H_c X_c.
+  // Each component alone: H_c and W_c = h H_c A_c⁻¹ H_cᵀ from its own factorisation.
   std::vector<MatX> blocks(touched_.size());
   tbb::parallel_for(std::size_t{0}, touched_.size(), [&](std::size_t t) {
     const int c = touched_[t];
     PerComponent& pc = per_component_[c];
-    const auto m_c = static_cast<Eigen::Index>(pc.rows.size());
-    const Eigen::Index n_c = components[c]->dof_count();
-    pc.jacobian.resize(m_c, n_c);
+    pc.jacobian.resize(static_cast<Eigen::Index>(pc.rows.size()), components[c]->dof_count());
     pc.jacobian.setFromTriplets(entries[c].begin(), entries[c].end());
-    const MatX rhs = MatX(pc.jacobian.transpose());
-    pc.response.resize(n_c, m_c);
-    components[c]->solve(rhs, pc.response);
-    MatX block = h * (pc.jacobian * pc.response);
+    MatX block = h * components[c]->compliance(pc.jacobian);
     blocks[t] = 0.5 * (block + block.transpose());
   });
 
@@ -100,8 +95,6 @@ std::span<const Eigen::Index> Compliance::rows_of(int component) const {
 
 const SparseRowMatrix& Compliance::jacobian(int component) const { return of(component).jacobian; }
 
-const MatX& Compliance::response(int component) const { return of(component).response; }
-
 VecX Compliance::local_impulse(const PerComponent& pc,
                                const Eigen::Ref<const VecX>& impulse) const {
   if (impulse.size() != row_count_) {
@@ -117,12 +110,6 @@ VecX Compliance::generalized_impulse(int component, const Eigen::Ref<const VecX>
   const PerComponent& pc = of(component);
   if (pc.rows.empty()) return VecX();
   return pc.jacobian.transpose() * local_impulse(pc, impulse);
-}
-
-VecX Compliance::velocity_change(int component, const Eigen::Ref<const VecX>& impulse) const {
-  const PerComponent& pc = of(component);
-  if (pc.rows.empty()) return VecX();
-  return pc.response * local_impulse(pc, impulse);
 }
 
 void Compliance::apply_correction(const Eigen::Ref<const VecX>& impulse,

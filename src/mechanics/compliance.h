@@ -3,21 +3,17 @@
 // "Response"), and the correction that an impulse λ causes.
 //
 // For every component c that some row touches: H_c (m_c × n_c, sparse, the rows touching c in
-// ascending order), X_c = A_c⁻¹ H_cᵀ (n_c × m_c, dense, m_c solves with c's own factorisation)
-// and its block W_c = h H_c X_c. W is the sum of the W_c scattered to the global rows, so two
-// rows couple only when they share a component. Components are processed in parallel
+// ascending order) and its block W_c = h H_c A_c⁻¹ H_cᵀ from c's own factorisation
+// (Component::compliance: one forward substitution L⁻¹ H_cᵀ for a body's Cholesky factor, the
+// block Thomas sweep for a beam chain). W is the sum of the W_c scattered to the global rows, so
+// two rows couple only when they share a component. Components are processed in parallel
 // (oneTBB); W is summed serially in component order, so its bits do not depend on the thread
 // count.
 //
-// The correction of component c is Δv_c = A_c⁻¹ H_cᵀ λ_c = X_c λ_c. Two ways are offered and
-// both are exact up to roundoff:
-//  - apply_correction(): Component::apply_impulse(H_cᵀ λ_c), one more back-substitution per
-//    component (~2 nnz(L) flops for a body, O(36 n) for a beam chain). This is the only way the
-//    Component interface can move a component (rotations advance through its exponential map).
-//  - velocity_change(): X_c λ_c, 2 n_c m_c flops and no solve. It is cheaper when m_c is small
-//    against the factor's fill per DoF, and it is the very X_c that built W, so h H_c Δv_c equals
-//    (W λ)_c to roundoff. Using it to move a component needs a Component method that applies a
-//    given Δv (not in component.h today).
+// The correction of component c, Δv_c = A_c⁻¹ H_cᵀ λ_c, goes through
+// Component::apply_impulse(H_cᵀ λ_c): one more back-substitution per component (~2 nnz(L) flops
+// for a body, O(36 n) for a beam chain), the only way the Component interface moves a component
+// (rotations advance through its exponential map).
 #include <span>
 #include <vector>
 
@@ -29,12 +25,11 @@
 
 namespace filosim {
 
-using SparseMatrix = Eigen::SparseMatrix<double>;                      ///< column major
-using SparseRowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;  ///< row major
+using SparseMatrix = Eigen::SparseMatrix<double>;  ///< column major
 
 class Compliance {
  public:
-  /// Builds H_c, X_c and W for `rows` at this step's factorisations (each component's
+  /// Builds H_c and W for `rows` at this step's factorisations (each component's
   /// free_motion() has run). `components[i]` is the component that entries with component = i
   /// refer to; components no row touches are not solved. h: time step [s], > 0.
   /// Throws std::invalid_argument if the rows are malformed (structural_problems()).
@@ -51,13 +46,9 @@ class Compliance {
   std::span<const Eigen::Index> rows_of(int component) const;
   /// H_c: rows_of(c).size() × dof_count of c.
   const SparseRowMatrix& jacobian(int component) const;
-  /// X_c = A_c⁻¹ H_cᵀ: dof_count × rows_of(c).size().
-  const MatX& response(int component) const;
 
   /// g_c = H_cᵀ λ_c, the generalised impulse on component c; λ has row_count entries [pN·s].
   VecX generalized_impulse(int component, const Eigen::Ref<const VecX>& impulse) const;
-  /// Δv_c = X_c λ_c, the velocity correction of component c, without a solve.
-  VecX velocity_change(int component, const Eigen::Ref<const VecX>& impulse) const;
   /// Applies Δv_c = A_c⁻¹ H_cᵀ λ_c to every touched component through apply_impulse(), in
   /// parallel (each component alone). `components` is the list given to the constructor.
   /// Throws NumericalError if λ is not finite (nothing is applied then).
@@ -68,7 +59,6 @@ class Compliance {
   struct PerComponent {
     std::vector<Eigen::Index> rows;  ///< global row indices, ascending
     SparseRowMatrix jacobian;        ///< H_c
-    MatX response;                   ///< X_c
   };
   const PerComponent& of(int component) const;
   VecX local_impulse(const PerComponent& pc, const Eigen::Ref<const VecX>& impulse) const;

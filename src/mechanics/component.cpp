@@ -11,4 +11,11 @@ const char* to_string(StepStatus s) {
   return "?";
 }
 
+MatX Component::compliance(const SparseRowMatrix& rows) const {
+  const MatX rhs = MatX(rows.transpose());
+  MatX response(rhs.rows(), rhs.cols());
+  solve(rhs, response);
+  return rows * response;
+}
+
 }  // namespace filosim

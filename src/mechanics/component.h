@@ -13,12 +13,19 @@
 // applies the correction with apply_impulse(): Δv_c = A⁻¹ Hᵀλ, v = v_free + Δv_c,
 // x = x_free + h Δv_c.
 //
+// The compliance of rows H touching a component is H A⁻¹ Hᵀ (compliance()); the constraint layer
+// scales and sums it over components (mechanics/compliance.h).
+//
 // The generalised velocity space of a component is its free DoFs: 3 per body node that is not
 // kinematic (driven cores are eliminated), 6 per beam node (linear velocity then angular
 // velocity, both in world axes). Constraint rows (H) are written in that space.
+#include <Eigen/SparseCore>
+
 #include "common/types.h"
 
 namespace filosim {
+
+using SparseRowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;  ///< constraint rows H
 
 enum class StepStatus {
   ok,
@@ -41,6 +48,12 @@ class Component {
 
   /// out = A⁻¹ rhs for a dof_count() × k block, with this step's factorisation.
   virtual void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const = 0;
+
+  /// H A⁻¹ Hᵀ (k × k, symmetric) for rows H (k × dof_count()), with this step's factorisation.
+  /// The default solves A X = Hᵀ densely and forms H X; components with a Cholesky factor
+  /// A = L Lᵀ override it with one triangular solve Y = L⁻¹ Hᵀ and Yᵀ Y: half the
+  /// substitution work, and symmetric by construction.
+  virtual MatX compliance(const SparseRowMatrix& rows) const;
 
   /// The constraint correction for a generalised impulse g = Hᵀλ (dof_count() entries):
   /// Δv = A⁻¹ g, v += Δv, x += h Δv (rotations through the exponential map).

@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "common/error.h"
 #include "mechanics/sparse_cholesky_blas.h"
@@ -116,27 +117,72 @@ Eigen::Index SparseCholesky::failed_column() const {
   return cholmod_->factor == nullptr ? size_ : static_cast<Eigen::Index>(cholmod_->factor->minor);
 }
 
+namespace {
+
+cholmod_dense dense_view(const Eigen::Ref<const MatX>& m) {
+  cholmod_dense b{};
+  b.nrow = static_cast<size_t>(m.rows());
+  b.ncol = static_cast<size_t>(m.cols());
+  b.d = static_cast<size_t>(m.outerStride());
+  b.nzmax = b.d * b.ncol;
+  b.x = const_cast<double*>(m.data());
+  b.xtype = CHOLMOD_REAL;
+  b.dtype = CHOLMOD_DOUBLE;
+  return b;
+}
+
+}  // namespace
+
+const double* SparseCholesky::substitute(int system, const Eigen::Ref<const MatX>& rhs) const {
+  cholmod_dense b = dense_view(rhs);
+  Cholmod& c = *cholmod_;
+  serialize_openmp_regions_in_this_thread();
+  cholmod_solve2(system, c.factor, &b, nullptr, &c.solution, nullptr, &c.work_y, &c.work_e,
+                 &c.common);
+  c.throw_on_error("solve");
+  return static_cast<const double*>(c.solution->x);
+}
+
 void SparseCholesky::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const {
   assert(status_ == CholeskyStatus::ok && rhs.rows() == size_ && out.rows() == size_ &&
          out.cols() == rhs.cols());
   if (rhs.cols() == 0) return;
-  cholmod_dense b{};
-  b.nrow = static_cast<size_t>(rhs.rows());
-  b.ncol = static_cast<size_t>(rhs.cols());
-  b.d = static_cast<size_t>(rhs.outerStride());
-  b.nzmax = b.d * b.ncol;
-  b.x = const_cast<double*>(rhs.data());
-  b.xtype = CHOLMOD_REAL;
-  b.dtype = CHOLMOD_DOUBLE;
-  Cholmod& c = *cholmod_;
-  serialize_openmp_regions_in_this_thread();
-  cholmod_solve2(CHOLMOD_A, c.factor, &b, nullptr, &c.solution, nullptr, &c.work_y, &c.work_e,
-                 &c.common);
-  c.throw_on_error("solve");
-  const Eigen::Map<const MatX, 0, Eigen::OuterStride<>> x(
-      static_cast<const double*>(c.solution->x), rhs.rows(), rhs.cols(),
-      Eigen::OuterStride<>(static_cast<Eigen::Index>(c.solution->d)));
-  out = x;
+  const double* x = substitute(CHOLMOD_A, rhs);
+  out = Eigen::Map<const MatX, 0, Eigen::OuterStride<>>(
+      x, rhs.rows(), rhs.cols(),
+      Eigen::OuterStride<>(static_cast<Eigen::Index>(cholmod_->solution->d)));
+}
+
+MatX SparseCholesky::inverse_quadratic_form(
+    const Eigen::SparseMatrix<double, Eigen::RowMajor>& rows) const {
+  assert(status_ == CholeskyStatus::ok && rows.cols() == size_);
+  const Eigen::Index k = rows.rows();
+  if (k == 0) return MatX(0, 0);
+  const cholmod_factor& f = *cholmod_->factor;
+  if (!f.is_ll) {
+    const MatX rhs = MatX(rows.transpose());
+    MatX x(size_, k);
+    solve(rhs, x);
+    return rows * x;
+  }
+  // P Bᵀ: row Perm[i] of Bᵀ becomes row i.
+  std::vector<int> inverse(static_cast<size_t>(size_));
+  const int* perm = static_cast<const int*>(f.Perm);
+  for (Eigen::Index i = 0; i < size_; ++i)
+    inverse[static_cast<size_t>(perm[i])] = static_cast<int>(i);
+  MatX permuted = MatX::Zero(size_, k);
+  for (Eigen::Index r = 0; r < k; ++r) {
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, r); it; ++it) {
+      permuted(inverse[static_cast<size_t>(it.col())], r) += it.value();
+    }
+  }
+  const double* y = substitute(CHOLMOD_L, permuted);
+  const Eigen::Map<const MatX, 0, Eigen::OuterStride<>> y_map(
+      y, size_, k, Eigen::OuterStride<>(static_cast<Eigen::Index>(cholmod_->solution->d)));
+  MatX w = MatX::Zero(k, k);
+  w.selfadjointView<Eigen::Lower>().rankUpdate(y_map.transpose());
+  w.triangularView<Eigen::StrictlyUpper>() = w.transpose();
+  return w;
 }
 
 VecX SparseCholesky::solve(const VecX& rhs) const {

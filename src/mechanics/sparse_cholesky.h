@@ -51,6 +51,12 @@ class SparseCholesky {
   void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const;
   VecX solve(const VecX& rhs) const;
 
+  /// B A⁻¹ Bᵀ (k × k) for sparse rows B (k × size()). With the supernodal factor P A Pᵀ = L Lᵀ
+  /// this is Yᵀ Y with Y = L⁻¹ P Bᵀ: one triangular substitution instead of two, and exactly
+  /// symmetric. A simplicial LDLᵀ factor (not used by filosim) takes two solves. Same
+  /// concurrency rule as solve().
+  MatX inverse_quadratic_form(const Eigen::SparseMatrix<double, Eigen::RowMajor>& rows) const;
+
   /// What the analysis chose: "amd", "metis", "nesdis", ... and whether it is supernodal.
   std::string ordering() const;
   bool is_supernodal() const;
@@ -59,6 +65,9 @@ class SparseCholesky {
 
  private:
   struct Cholmod;
+  /// cholmod_solve2 of `system` (CHOLMOD_A, CHOLMOD_L, ...) into the reused solution buffer.
+  const double* substitute(int system, const Eigen::Ref<const MatX>& rhs) const;
+
   std::unique_ptr<Cholmod> cholmod_;
   Eigen::Index size_ = 0;
   Eigen::Index nonzeros_ = 0;

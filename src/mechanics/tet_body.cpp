@@ -261,6 +261,10 @@ void TetBody::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) con
   cholesky_.solve(rhs, out);
 }
 
+MatX TetBody::compliance(const SparseRowMatrix& rows) const {
+  return cholesky_.inverse_quadratic_form(rows);
+}
+
 void TetBody::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) {
   assert(generalized_impulse.size() == dof_count() && last_step_s_ > 0.0);
   VecX dv = VecX::Zero(3 * node_count());

@@ -36,6 +36,8 @@ class TetBody final : public Component {
   Eigen::Index dof_count() const override { return 3 * free_node_count_; }
   StepStatus free_motion(double h) override;
   void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const override;
+  /// One forward substitution with the CHOLMOD factor (SparseCholesky::inverse_quadratic_form).
+  MatX compliance(const SparseRowMatrix& rows) const override;
   void apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) override;
   double kinetic_energy() const override;
   double elastic_energy() const override;

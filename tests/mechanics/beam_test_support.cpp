@@ -70,7 +70,7 @@ StepStatus step_clamped(BeamChain& chain, double h, const Vec3& root_x, const Qu
   if (status != StepStatus::ok) return status;
   Vec6 violation;
   violation << chain.positions().col(0) - root_x, rotation_difference(chain.rotations()[0], root_q);
-  SparseRows rows(6, chain.dof_count());
+  SparseRowMatrix rows(6, chain.dof_count());
   for (int r = 0; r < 6; ++r) rows.insert(r, r) = 1.0;
   const Mat6 w = h * chain.compliance(rows);
   const Vec6 lambda = -w.llt().solve(violation);

@@ -26,8 +26,8 @@ BeamChain paper_chain(const test::ChainShape& shape, double min_mass_ratio = 0.0
                    kStep, min_mass_ratio);
 }
 
-SparseRows root_rows(const BeamChain& chain) {
-  SparseRows rows(6, chain.dof_count());
+SparseRowMatrix root_rows(const BeamChain& chain) {
+  SparseRowMatrix rows(6, chain.dof_count());
   for (int r = 0; r < 6; ++r) rows.insert(r, r) = 1.0;
   return rows;
 }
@@ -187,7 +187,7 @@ TEST(BeamChain, ImpulseSolvesWithTheStepsFactorisationAndTurnsByTheExponentialMa
     EXPECT_LT(chain.rotations()[i].angularDistance(expected), 1e-14);
   }
   // The compliance of rows equals H A⁻¹ Hᵀ through solve().
-  const SparseRows rows = root_rows(chain);
+  const SparseRowMatrix rows = root_rows(chain);
   MatX cols(chain.dof_count(), 6);
   chain.solve(MatX(rows.transpose()), cols);
   EXPECT_TRUE(test::matrices_near(chain.compliance(rows), MatX(rows) * cols,

@@ -94,7 +94,7 @@ TEST(BlockTridiagonal, ComplianceEqualsDenseHAinvHt) {
     }
   }
   t.emplace_back(9, 6 * (n - 1) + 4, 2.0);
-  SparseRows h(11, a.size());
+  SparseRowMatrix h(11, a.size());
   h.setFromTriplets(t.begin(), t.end());
   const MatX hd = MatX(h);
   const MatX dense = hd * a.to_dense().llt().solve(hd.transpose());
@@ -103,7 +103,7 @@ TEST(BlockTridiagonal, ComplianceEqualsDenseHAinvHt) {
   EXPECT_TRUE(test::matrices_near(w, w.transpose(), 1e-12 * w.norm()));
   EXPECT_EQ(w.row(10).norm(), 0.0);
   // Rows touching only the far end: the sweep starts there and still gives the exact block.
-  SparseRows tail = h.middleRows(6, 4);
+  SparseRowMatrix tail = h.middleRows(6, 4);
   EXPECT_LT(relative_error(factor.compliance(tail), dense.block(6, 6, 4, 4)), 1e-10);
 }
 

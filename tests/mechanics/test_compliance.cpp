@@ -108,10 +108,6 @@ TEST(Compliance, EqualsTheDenseSchurComplement) {
   EXPECT_EQ(s.owned[0]->solve_calls(), 1);
   EXPECT_EQ(s.owned[3]->solve_calls(), 0);
   EXPECT_TRUE(compliance.rows_of(3).empty());
-  // X_c = A_c⁻¹ H_cᵀ.
-  const MatX x1 = compliance.response(1);
-  EXPECT_TRUE(test::matrices_near(s.owned[1]->system_matrix() * x1,
-                                  MatX(compliance.jacobian(1).transpose()), 1e-12));
 }
 
 TEST(Compliance, CouplesOnlyRowsThatShareAComponent) {
@@ -148,7 +144,9 @@ TEST(Compliance, SameBitsForOneAndTwoThreads) {
     arena.execute([&] {
       const Compliance c(s.rows, s.components, kStep);
       w = c.matrix();
-      dv = c.velocity_change(3, VecX::Ones(c.row_count()));
+      const VecX before = s.owned[3]->velocity();
+      c.apply_correction(VecX::Ones(c.row_count()), s.components);
+      dv = s.owned[3]->velocity() - before;
     });
     return std::make_pair(w, dv);
   };
@@ -223,9 +221,10 @@ TEST(Compliance, CorrectionSatisfiesTheRowsOnTheComponentsOwnMotion) {
       EXPECT_GE(after[i], -settings.threshold_um()) << i;
     }
   }
-  for (int c = 0; c < 3; ++c) {  // the X_c λ path gives the same Δv as apply_impulse
-    EXPECT_TRUE(test::matrices_near(s.owned[c]->velocity() - free_velocity[c],
-                                    compliance.velocity_change(c, lambda), 1e-12));
+  for (int c = 0; c < 3; ++c) {  // Δv_c = A_c⁻¹ H_cᵀ λ_c
+    const VecX g = compliance.generalized_impulse(c, lambda);
+    EXPECT_TRUE(test::matrices_near(
+        s.owned[c]->system_matrix() * (s.owned[c]->velocity() - free_velocity[c]), g, 1e-10));
   }
 }
 

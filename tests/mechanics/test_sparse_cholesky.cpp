@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <iostream>
 #include <limits>
 #include <vector>
@@ -73,6 +74,35 @@ TEST(SparseCholesky, SolvesManyRightHandSidesLikeADenseFactorisation) {
   EXPECT_LT((x3 - x.leftCols(3)).cwiseAbs().maxCoeff(), 1e-12 * x.cwiseAbs().maxCoeff());
   EXPECT_LT((cholesky.solve(VecX(rhs.col(4))) - x.col(4)).cwiseAbs().maxCoeff(),
             1e-12 * x.col(4).cwiseAbs().maxCoeff());
+}
+
+TEST(SparseCholesky, InverseQuadraticFormEqualsTheDenseOne) {
+  // Constraint-like rows: a few entries each, some sharing columns, one row repeated, so the
+  // permuted scatter must add coincident entries and the form is only semidefinite.
+  RandomStream random = RandomStream(5).child("cholesky_form");
+  const Eigen::SparseMatrix<double> a = grid_matrix(9, 1e-3, random);
+  SparseCholesky cholesky;
+  cholesky.analyze(upper_of(a));
+  ASSERT_EQ(cholesky.factorize(upper_of(a)), CholeskyStatus::ok);
+  const Eigen::Index n = a.rows(), k = 12;
+  std::vector<Eigen::Triplet<double>> t;
+  for (Eigen::Index r = 0; r + 1 < k; ++r) {
+    for (int e = 0; e < 4; ++e) {
+      const auto col = static_cast<Eigen::Index>(random.uniform(0.0, static_cast<double>(n)));
+      t.emplace_back(static_cast<int>(r), static_cast<int>(std::min(col, n - 1)), random.normal());
+    }
+  }
+  for (int e = 0; e < 4; ++e) t.emplace_back(static_cast<int>(k - 1), t[e].col(), t[e].value());
+  Eigen::SparseMatrix<double, Eigen::RowMajor> rows(k, n);
+  rows.setFromTriplets(t.begin(), t.end());
+  const MatX dense_rows = MatX(rows);
+  const MatX expected = dense_rows * MatX(a).llt().solve(dense_rows.transpose());
+  const MatX w = cholesky.inverse_quadratic_form(rows);
+  EXPECT_LT((w - expected).cwiseAbs().maxCoeff(), 1e-10 * expected.cwiseAbs().maxCoeff());
+  EXPECT_EQ(w, w.transpose());
+  EXPECT_EQ(
+      cholesky.inverse_quadratic_form(Eigen::SparseMatrix<double, Eigen::RowMajor>(0, n)).size(),
+      0);
 }
 
 TEST(SparseCholesky, RefactorisesNewValuesOnTheAnalysedPattern) {

@@ -89,7 +89,7 @@ class SteppedChain {
 
  private:
   BeamChain chain_;
-  SparseRows rows_;
+  SparseRowMatrix rows_;
   VecX impulse_;
   Vec3 root_x_;
   Quat root_q_;
