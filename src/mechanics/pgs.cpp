@@ -108,7 +108,7 @@ class PgsRun {
 
   PgsResult run() {
     if (auto done = start()) return finish(*done);
-    for (int k = 1; k <= s_.max_iterations; ++k) {
+    for (int k = 1; work() < s_.max_iterations; ++k) {
       if (auto done = iterate(k)) return finish(*done);
     }
     violation_ = violations(p_, impulse_);
@@ -173,7 +173,8 @@ class PgsRun {
 
   Outcome subspace() {
     const double before = residual();
-    const SubspaceStep step = subspace_step(p_, threshold_, impulse_, violation_);
+    const SubspaceStep step =
+        subspace_step(p_, threshold_, s_.max_iterations - work(), impulse_, violation_);
     result_.subspace_iterations += step.cg_iterations;
     if (step.accepted) {
       ++result_.subspace_steps;
@@ -187,6 +188,8 @@ class PgsRun {
   }
 
   double residual() const { return worst_residual(p_, violation_, impulse_).residual; }
+  // The sweep limit bounds the work: a subspace CG iteration costs about one sweep.
+  int work() const { return result_.iterations + result_.subspace_iterations; }
 
   // Converged: the residual at the exact δ, plus the rounding error of δ itself, within τ.
   bool certified() const {

@@ -22,11 +22,13 @@
 // preconditioned by diag(W), so they too are invariant under the rescaling above.
 //
 // Stops when every row's residual (row_residual()) is ≤ tolerance × contact_distance, when a
-// certificate (lcp_certificate.h) proves that no λ can meet that rule, at max_iterations, or when
-// a number is not finite. The λ left in `impulse` is the last iterate in every case.
+// certificate (lcp_certificate.h) proves that no λ can meet that rule, at max_iterations (sweeps
+// and subspace conjugate-gradient iterations together: each is about one product with W, so the
+// limit bounds a step's time), or when a number is not finite. The λ left in `impulse` is the
+// last iterate in every case.
 //
 // One step of the constraint layer, as the stepper uses it:
-//     Compliance compliance(rows, components, h);            // W, and X_c per component
+//     Compliance compliance(rows, components, h);            // W = h Σ H_c A_c⁻¹ H_cᵀ
 //     LcpProblem problem = make_lcp_problem(rows, compliance.matrix());
 //     VecX lambda = memory.starting_impulse(rows);            // warm start by key
 //     PgsResult result = solve_pgs(problem, settings, lambda);
@@ -46,9 +48,9 @@ namespace filosim {
 struct PgsSettings {
   double tolerance = 1e-6;            ///< solver.tolerance, dimensionless, > 0
   double contact_distance_um = 0.01;  ///< solver.contact_distance [µm], > 0
-  int max_iterations = 1000;          ///< solver.max_iterations: sweep limit, >= 0
-  double relaxation = 1.0;            ///< over-relaxation ω of each update, in (0, 2)
-  int check_interval = 10;            ///< sweeps between infeasibility checks and exact δ, >= 1
+  int max_iterations = 1000;  ///< solver.max_iterations: sweeps + subspace CG iterations, >= 0
+  double relaxation = 1.0;    ///< over-relaxation ω of each update, in (0, 2)
+  int check_interval = 10;    ///< sweeps between infeasibility checks and exact δ, >= 1
   /// The most sweeps between subspace-minimisation steps (pgs_subspace.h; doubling while they
   /// do not halve the residual), >= 0; 0: plain PGS, the paper's method.
   int subspace_interval = 5;

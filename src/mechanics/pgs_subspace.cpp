@@ -55,8 +55,8 @@ VecX projected(const LcpProblem& p, VecX impulse) {
 // at every iteration and the solve stops when they are all within a tenth of τ. `target` is λ
 // with λ_A replaced by x. False if a number is not finite.
 bool solve_active(const LcpProblem& problem, const std::vector<Eigen::Index>& active,
-                  const VecX& diag, double threshold_um, const VecX& impulse, const VecX& violation,
-                  VecX& target, int& iterations) {
+                  const VecX& diag, double threshold_um, int budget, const VecX& impulse,
+                  const VecX& violation, VecX& target, int& iterations) {
   const Sparse& w = problem.compliance;
   const auto a = static_cast<Eigen::Index>(active.size());
   std::vector<char> in_active(static_cast<std::size_t>(problem.size()), 0);
@@ -70,7 +70,7 @@ bool solve_active(const LcpProblem& problem, const std::vector<Eigen::Index>& ac
   }
   VecX z = r.cwiseQuotient(diag_active), p = z, wp(a), full(problem.size());
   double rz = r.dot(z);
-  const int max_iterations = static_cast<int>(2 * a + 10);
+  const int max_iterations = std::min(static_cast<int>(2 * a + 10), budget);
   for (int it = 0; it < max_iterations && (r.cwiseAbs().array() > limit.array()).any(); ++it) {
     multiply_active(w, active, in_active, p, full, wp);
     const double curvature = p.dot(wp);
@@ -113,16 +113,16 @@ bool take_if_better(const LcpProblem& problem, double threshold_um, const VecX& 
 
 }  // namespace
 
-SubspaceStep subspace_step(const LcpProblem& problem, double threshold_um, VecX& impulse,
-                           VecX& violation) {
+SubspaceStep subspace_step(const LcpProblem& problem, double threshold_um, int budget,
+                           VecX& impulse, VecX& violation) {
   SubspaceStep step;
   const VecX diag = problem.compliance.diagonal();
-  for (int round = 0; round < kRounds; ++round) {
+  for (int round = 0; round < kRounds && step.cg_iterations < budget; ++round) {
     const std::vector<Eigen::Index> active = active_rows(problem, impulse, diag);
     if (active.empty()) break;
     VecX target;
-    if (!solve_active(problem, active, diag, threshold_um, impulse, violation, target,
-                      step.cg_iterations)) {
+    if (!solve_active(problem, active, diag, threshold_um, budget - step.cg_iterations, impulse,
+                      violation, target, step.cg_iterations)) {
       break;
     }
     const double f0 = objective(problem, impulse, violation);

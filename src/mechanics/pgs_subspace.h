@@ -29,8 +29,9 @@ struct SubspaceStep {
 
 /// One step from `impulse` with its exact `violation` = q + Wλ; both are updated when the step
 /// is accepted. `threshold_um` is the stopping rule's τ: the solve stops once every active row's
-/// residual is below a tenth of it. At most 2|A| + 10 iterations per solve.
-SubspaceStep subspace_step(const LcpProblem& problem, double threshold_um, VecX& impulse,
-                           VecX& violation);
+/// residual is below a tenth of it. At most 2|A| + 10 iterations per solve and `budget` in all
+/// (the caller's sweep limit counts them: each costs about one sweep, a product with W_AA).
+SubspaceStep subspace_step(const LcpProblem& problem, double threshold_um, int budget,
+                           VecX& impulse, VecX& violation);
 
 }  // namespace filosim

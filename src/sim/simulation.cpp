@@ -149,7 +149,8 @@ void Simulation::Impl::respond() {
   memory.remember(rows, impulse);
   violation_after = violations(problem, impulse);
 
-  record.pgs_iterations = result.iterations;
+  // Sweeps and subspace CG iterations alike: the work that solver.max_iterations bounds.
+  record.pgs_iterations = result.iterations + result.subspace_iterations;
   record.pgs_residual_um = result.residual_um;
   record.pgs_converged = result.converged();
   if (result.outcome == PgsOutcome::infeasible) {

@@ -255,6 +255,35 @@ TEST(Pgs, NonConvergenceIsReportedNotHidden) {
   EXPECT_LT(res.residual_um, res.initial_residual_um);
 }
 
+// The limit bounds the work of a step, subspace steps included: every conjugate-gradient
+// iteration is charged like a sweep (a stalled step once ran for minutes in CG with 1000
+// sweeps allowed). Rank-deficient with many pressed rows, so the subspace solves are long.
+TEST(Pgs, SweepLimitAlsoBoundsTheSubspaceIterations) {
+  RandomStream r(19);
+  LcpShape shape;
+  shape.contacts = 120;
+  shape.equality_blocks = {6, 6, 3};
+  shape.pressed_fraction = 0.8;
+  shape.rank = 60;
+  const test::PlantedLcp planted = planted_lcp(r, shape);
+  for (int limit : {10, 20, 400}) {
+    VecX lambda;
+    const PgsResult res = solve_pgs(planted.problem, settings(limit), lambda);
+    EXPECT_LE(res.iterations + res.subspace_iterations, limit) << limit;
+    EXPECT_GE(res.iterations, 1);
+    // Too few for this problem but enough for a subspace step, whose CG the limit cuts short.
+    if (limit == 10) {
+      EXPECT_EQ(res.outcome, PgsOutcome::max_iterations);
+      EXPECT_GT(res.subspace_iterations, 0);
+    }
+    if (limit == 400) {
+      EXPECT_EQ(res.outcome, PgsOutcome::converged);
+    }
+    std::printf("    limit %d: %s after %d sweeps + %d CG iterations\n", limit,
+                to_string(res.outcome), res.iterations, res.subspace_iterations);
+  }
+}
+
 TEST(Pgs, NotANumberIsReportedWithItsRow) {
   RandomStream r(18);
   LcpShape shape;
