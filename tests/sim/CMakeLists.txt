@@ -1,3 +1,10 @@
+set(FILOSIM_SIM_TEST_SUPPORT sim_fixtures.cpp surface_audit.cpp)
+
 filosim_add_test_suite(sim
-  SOURCES test_drivers.cpp
-  LIBS filosim::sim)
+  SOURCES ${FILOSIM_SIM_TEST_SUPPORT}
+          test_drivers.cpp
+          test_core_trajectory.cpp
+          test_filopodium_contact.cpp
+          test_pinned_swing.cpp
+          test_roots.cpp
+  LIBS filosim::sim filosim::geometry filosim::scene)
