@@ -8,3 +8,11 @@ filosim_add_test_suite(sim
           test_pinned_swing.cpp
           test_roots.cpp
   LIBS filosim::sim filosim::geometry filosim::scene)
+
+# Fine meshes and long runs (minutes).
+filosim_add_test_suite(sim_heavy
+  SOURCES ${FILOSIM_SIM_TEST_SUPPORT}
+          test_mass_floor.cpp
+  LIBS filosim::sim filosim::geometry filosim::scene
+  LABELS heavy
+  TIMEOUT 1800)

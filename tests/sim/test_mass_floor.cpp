@@ -1,0 +1,81 @@
+// The numerical mass floor against a filopodium's response to a tip force
+// (scenes/validation/mass_floor_filopodium.toml), heavy: a study for the choice of the default
+// solver.min_mass_ratio. Prints, per floor, the overshoot of the tip deflection over its
+// settled value, the 2 % settling time and the PGS sweeps; checks that the floor changes only
+// the way there, not the settled state.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "sim_fixtures.h"
+
+namespace filosim {
+namespace {
+
+struct Response {
+  std::vector<double> deflection_um;  // tip, lateral, in the root's frame, per step
+  double iterations_mean = 0;
+  int iterations_max = 0;
+  int unconverged = 0;
+  double seconds = 0;
+};
+
+Response respond(double min_mass_ratio) {
+  Scene scene = test::validation_scene("mass_floor_filopodium.toml");
+  scene.solver.min_mass_ratio = min_mass_ratio;
+  test::SceneRun run(std::move(scene));
+  const FilopodiumGeometry& fil = run.geometry().filopodia.at(0);
+  const Mat3X rest = test::in_root_frame(fil.rest_positions, fil.rest_rotations[0]);
+  const Eigen::Index tip = rest.cols() - 1;
+  Response out;
+  const auto start = std::chrono::steady_clock::now();
+  const long steps = total_steps(run.scene());
+  for (long s = 0; s < steps; ++s) {
+    const StepRecord& r = run.sim().step();
+    out.iterations_mean += static_cast<double>(r.pgs_iterations) / steps;
+    out.iterations_max = std::max(out.iterations_max, r.pgs_iterations);
+    out.unconverged += !r.pgs_converged;
+    const Frame f = run.now();
+    const Mat3X local =
+        test::in_root_frame(f.filopodium_positions[0], f.filopodium_rotations[0][0]);
+    out.deflection_um.push_back((local.col(tip) - rest.col(tip)).tail<2>().norm());
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+TEST(MassFloor, ChangesTheWayToTheSettledTipDeflectionNotTheDeflection) {
+  const double h = test::validation_scene("mass_floor_filopodium.toml").info.time_step_s;
+  std::vector<double> settled;
+  for (const double ratio : {1e-2, 1e-3, 1e-4}) {
+    const Response r = respond(ratio);
+    const std::vector<double>& w = r.deflection_um;
+    const double final = w.back();
+    const double peak = *std::max_element(w.begin(), w.end());
+    std::size_t settle = w.size();  // first step from which |w − final| stays within 2 %
+    while (settle > 0 && std::abs(w[settle - 1] - final) <= 0.02 * final) --settle;
+    std::size_t rise = 0;  // first step at 90 % of the settled deflection
+    while (rise < w.size() && w[rise] < 0.9 * final) ++rise;
+    std::printf(
+        "min_mass_ratio %.0e: settled tip deflection %.4f um, peak %.4f um (overshoot "
+        "%.1f %%), 90 %% at %.2f s, within 2 %% from %.2f s; PGS sweeps mean %.1f, max "
+        "%d, unconverged %d; %.1f s\n",
+        ratio, final, peak, 100.0 * (peak - final) / final, h * (rise + 1),
+        h * static_cast<double>(settle + 1), r.iterations_mean, r.iterations_max, r.unconverged,
+        r.seconds);
+    std::printf("  deflection every 0.05 s:");
+    for (std::size_t i = 4; i < w.size(); i += 5) std::printf(" %.3f", w[i]);
+    std::printf("\n");
+    EXPECT_EQ(r.unconverged, 0) << ratio;
+    EXPECT_LT(std::abs(w.back() - w[w.size() - 21]), 1e-3 * final) << "not settled at " << ratio;
+    settled.push_back(final);
+  }
+  for (double s : settled) EXPECT_NEAR(s, settled.back(), 0.01 * settled.back());
+}
+
+}  // namespace
+}  // namespace filosim
