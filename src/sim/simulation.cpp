@@ -154,7 +154,16 @@ void Simulation::Impl::respond() {
   record.pgs_converged = result.converged();
   if (result.outcome == PgsOutcome::infeasible) {
     record.infeasible = true;
-    record.infeasible_cells = cells_of(components_of(rows, result.involved_rows));
+    // A contact row on driven core nodes only has no entries, so its components come from
+    // its contact record: a body driven into a wall is named, not just "static obstacles".
+    std::vector<int> involved = components_of(rows, result.involved_rows);
+    for (Eigen::Index r : result.involved_rows) {
+      if (r < record.equality_rows) continue;
+      const Contact& c = contacts[static_cast<std::size_t>(r - record.equality_rows)];
+      involved.push_back(c.a.component);
+      involved.push_back(c.b.component);
+    }
+    record.infeasible_cells = cells_of(involved);
     if (!warned_infeasible) {
       log_warning("step " + std::to_string(step) + ": the constraints cannot all be met (" +
                   record.infeasible_cells +
