@@ -7,6 +7,7 @@ filosim_add_test_suite(sim
           test_filopodium_contact.cpp
           test_pinned_swing.cpp
           test_roots.cpp
+          test_infeasible.cpp
   LIBS filosim::sim filosim::geometry filosim::scene)
 
 # Fine meshes and long runs (minutes).
