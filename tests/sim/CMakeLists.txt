@@ -8,11 +8,14 @@ filosim_add_test_suite(sim
           test_pinned_swing.cpp
           test_roots.cpp
           test_infeasible.cpp
+          test_sphere_contact.cpp
   LIBS filosim::sim filosim::geometry filosim::scene)
 
 # Fine meshes and long runs (minutes).
 filosim_add_test_suite(sim_heavy
   SOURCES ${FILOSIM_SIM_TEST_SUPPORT}
+          graded_ball.cpp
+          test_hertz.cpp
           test_mass_floor.cpp
   LIBS filosim::sim filosim::geometry filosim::scene
   LABELS heavy
