@@ -9,6 +9,15 @@ target_compile_definitions(filosim_test_support PUBLIC
   FILOSIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
   FILOSIM_EXECUTABLE="$<TARGET_FILE:filosim>")
 
+# The independent interpenetration audit of exported meshes and the readers of a run's output
+# folder (tests/scenes, tools/bench/bench_paper_scenes).
+add_library(filosim_scene_audit STATIC
+  support/audit_body.cpp support/audit_geometry.cpp support/box_tree.cpp
+  support/interpenetration_audit.cpp support/run_outputs.cpp support/vtk_xml_reader.cpp)
+target_include_directories(filosim_scene_audit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(filosim_scene_audit PUBLIC filosim::common
+                      PRIVATE filosim::io ext::nlohmann_json filosim_warnings)
+
 # filosim_add_test_suite(<name> SOURCES ... LIBS ... [LABELS ...] [TIMEOUT s])
 #
 # One test executable per folder of tests/ (mirroring src/), each GoogleTest case a CTest test.
