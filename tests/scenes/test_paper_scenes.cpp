@@ -76,10 +76,10 @@ TEST_P(PaperSceneCut, RunsWithEveryContactKindNoPenetrationAndConsistentTracks) 
 INSTANTIATE_TEST_SUITE_P(
     Paper, PaperSceneCut,
     ::testing::Values(PaperCut{"two_cells",
-                               {33, 8, 2},
+                               {35, 8, 2},
                                {"body-body", "body-filopodium", "filopodium-filopodium"}},
                       PaperCut{"three_cells",
-                               {26, 8, 2},
+                               {26, 10, 2},
                                {"body-body", "body-filopodium", "filopodium-filopodium"}}),
     [](const ::testing::TestParamInfo<PaperCut>& i) { return std::string(i.param.scene); });
 
