@@ -10,7 +10,7 @@ target_compile_definitions(filosim_test_support PUBLIC
   FILOSIM_EXECUTABLE="$<TARGET_FILE:filosim>")
 
 # The independent interpenetration audit of exported meshes and the readers of a run's output
-# folder (tests/scenes, tools/bench/bench_paper_scenes).
+# folder (tests/scenes and its audit_output tool, which tools/bench/paper_runs calls).
 add_library(filosim_scene_audit STATIC
   support/audit_body.cpp support/audit_geometry.cpp support/box_tree.cpp
   support/interpenetration_audit.cpp support/run_outputs.cpp support/vtk_xml_reader.cpp)
