@@ -173,9 +173,11 @@ void Simulation::Impl::respond() {
       warned_infeasible = true;
     }
   } else if (!result.converged() && !warned_unconverged) {
-    log_warning("step " + std::to_string(step) + ": projected Gauss-Seidel stopped at " +
-                std::to_string(result.iterations) + " sweeps with residual " +
-                std::to_string(result.residual_um) + " um (counted in run.json)");
+    log_warning("step " + std::to_string(step) + ": projected Gauss-Seidel reached " +
+                "solver.max_iterations (" + std::to_string(result.iterations) + " sweeps + " +
+                std::to_string(result.subspace_iterations) +
+                " subspace iterations) with residual " + std::to_string(result.residual_um) +
+                " um; later such steps are only counted " + "(run.json, steps.csv)");
     warned_unconverged = true;
   }
   const double h = scene.info.time_step_s;

@@ -34,9 +34,14 @@ double hertz_force(double young, double poisson, double radius, double delta) {
   return 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(delta, 1.5);
 }
 
-// DISABLED: blocked by the body-body contact failure described in test_sphere_contact.cpp
-// (here the first two contact steps match δ^1.5 — 4.5 and 16.9 pN at δ = 0.0042 and 0.0102 um,
-// ratio 3.74 against 3.78 — then step 34 answers 4.9e5 pN and the surfaces interpenetrate).
+// DISABLED (run with --gtest_also_run_disabled_tests; 7 min): with body-body rows along the
+// bisector of the outward normals (sim/contact_rows.cpp) the force follows Hertz while the patch
+// is small — 30.6 / 138 / 296 / 464 / 541 pN against Hertz's 21.3 / 124 / 271 / 453 / 555 pN at
+// δ = 0.016 / 0.052 / 0.088 / 0.124 / 0.142 um — but from about 1300 rows on (every pair of
+// triangles within alarm_distance of this fine mesh is one, most of them redundant) projected
+// Gauss-Seidel stops at its work limit of 1000 without converging, and the unconverged steps let
+// the surfaces sink into each other (audited gap −0.39 um; fitted exponent 0.96, 0.56 × Hertz at
+// δ/R = 0.1). Re-enable when contact patches of thousands of redundant rows converge.
 TEST(Hertz, DISABLED_TwoSpheresFollowTheHertzLaw) {
   const auto start = std::chrono::steady_clock::now();
   Scene scene = test::validation_scene("hertz_spheres.toml");
