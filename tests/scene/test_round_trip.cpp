@@ -17,7 +17,7 @@ void expect_round_trip(const Scene& original, const std::filesystem::path& base)
 }
 
 TEST(SceneRoundTrip, PaperScenes) {
-  for (const char* name : {"two_cells"}) {
+  for (const char* name : {"two_cells", "three_cells"}) {
     const Scene s = load_scene(std::string(FILOSIM_SOURCE_DIR) + "/scenes/paper/" + name + ".toml");
     expect_round_trip(s, ".");
   }

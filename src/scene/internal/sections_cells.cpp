@@ -1,6 +1,8 @@
 // [[cell]] with its body, [cell.filopodia], [[cell.filopodium]], [cell.trajectory]; and
 // [[obstacle]].
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 
 #include "scene/internal/checks.h"
@@ -11,6 +13,15 @@ namespace filosim::scene_internal {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+
+// A direction as a unit vector. One that is unit already (as the resolved scene writes it) is
+// kept bit for bit: normalising it again can move its last bit, and the resolved scene must load
+// back to the very same Scene.
+Vec3 unit(const Vec3& v) {
+  return std::abs(v.squaredNorm() - 1.0) <= 4 * std::numeric_limits<double>::epsilon()
+             ? v
+             : Vec3(v.normalized());
+}
 
 RootKind read_root(TableReader& t, RootKind fallback) {
   const auto root = t.choice("root", {"clamped", "pinned"});
@@ -35,7 +46,7 @@ TipForceSpec read_tip_force(TableReader& parent, const TipForceSpec& fallback) {
       t.error("direction", "a direction vector must not be zero");
     } else {
       f.direction = TipDirection::vector;
-      f.direction_vector = v->normalized();
+      f.direction_vector = unit(*v);
     }
   }
   if (const auto period = t.int_range("period")) {
@@ -131,7 +142,7 @@ std::vector<ExplicitFilopodiumSpec> read_explicit_filopodia(TableReader& cell,
       if (!(d->norm() > 0.0)) {
         t.error("direction", "must not be zero");
       } else {
-        f.direction = d->normalized();
+        f.direction = unit(*d);
       }
     }
     f.length_um = required_positive_quantity(t, "length", Dimension::length);
@@ -322,7 +333,7 @@ void read_obstacles(TableReader& root, Scene& scene, const std::filesystem::path
       if (!(n->norm() > 0.0)) {
         t.error("normal", "must not be zero");
       } else {
-        o.normal = n->normalized();
+        o.normal = unit(*n);
       }
     }
     applies("normal", plane);
