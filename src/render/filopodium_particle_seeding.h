@@ -2,8 +2,8 @@
 // Seeding a filopodium's particles once, at rest (paper Sect. 2.4).
 #include "common/random.h"
 #include "geometry/filopodium_geometry.h"
-#include "render/particle_cloud.h"
 #include "geometry/tet_locator.h"
+#include "render/particle_cloud.h"
 #include "render/texture_density.h"
 
 namespace filosim {

@@ -21,8 +21,8 @@ material = "m"
 body = { center = ["5 um", "5 um", "5 um"], radius = "2 um" }
 )",
                                                     "consumer.toml", ".");
-  std::printf("%zu cell, Young's modulus %s\n", scene.cells.size(),
-              filosim::format_quantity(scene.material("m").young_pa, filosim::Dimension::pressure)
-                  .c_str());
+  std::printf(
+      "%zu cell, Young's modulus %s\n", scene.cells.size(),
+      filosim::format_quantity(scene.material("m").young_pa, filosim::Dimension::pressure).c_str());
   return scene.cells.size() == 1 && scene.material("m").young_pa == 1000.0 ? 0 : 1;
 }
