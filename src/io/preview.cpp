@@ -156,34 +156,34 @@ RgbImage square_pixels(const RgbImage& image, double pixel_width_um, double pixe
   return out;
 }
 
-RgbImage side_by_side(const std::vector<RgbImage>& images, int gap) {
-  int w = 0, h = 0;
+namespace {
+
+// The images in a row (along x) or a column (along y), `gap` pixels of the background between.
+RgbImage arranged(const std::vector<RgbImage>& images, int gap, bool along_x) {
+  int length = 0, breadth = 0;
   for (const auto& i : images) {
-    w += i.width + (w > 0 ? gap : 0);
-    h = std::max(h, i.height);
+    length += (along_x ? i.width : i.height) + (length > 0 ? gap : 0);
+    breadth = std::max(breadth, along_x ? i.height : i.width);
   }
-  RgbImage out(w, h, 40);
-  int x0 = 0;
+  RgbImage out(along_x ? length : breadth, along_x ? breadth : length, 40);
+  int offset = 0;
   for (const auto& i : images) {
-    for (int y = 0; y < i.height; ++y) std::copy_n(i.at(0, y), 3 * i.width, out.at(x0, y));
-    x0 += i.width + gap;
+    for (int y = 0; y < i.height; ++y) {
+      std::copy_n(i.at(0, y), 3 * i.width, along_x ? out.at(offset, y) : out.at(0, offset + y));
+    }
+    offset += (along_x ? i.width : i.height) + gap;
   }
   return out;
 }
 
+}  // namespace
+
+RgbImage side_by_side(const std::vector<RgbImage>& images, int gap) {
+  return arranged(images, gap, true);
+}
+
 RgbImage stacked(const std::vector<RgbImage>& images, int gap) {
-  int w = 0, h = 0;
-  for (const auto& i : images) {
-    h += i.height + (h > 0 ? gap : 0);
-    w = std::max(w, i.width);
-  }
-  RgbImage out(w, h, 40);
-  int y0 = 0;
-  for (const auto& i : images) {
-    for (int y = 0; y < i.height; ++y) std::copy_n(i.at(0, y), 3 * i.width, out.at(0, y0 + y));
-    y0 += i.height + gap;
-  }
-  return out;
+  return arranged(images, gap, false);
 }
 
 void draw_scale_bar(RgbImage& image, double pixel_um, double length_um) {
