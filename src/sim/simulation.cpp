@@ -16,8 +16,10 @@
 #include "mechanics/constraint_warm_start.h"
 #include "mechanics/lcp_problem.h"
 #include "mechanics/pgs.h"
+#include "sim/contact_reduction.h"
 #include "sim/contact_rows.h"
 #include "sim/mechanical_model.h"
+#include "sim/persisting_contacts.h"
 #include "sim/root_attachment.h"
 #include "sim/tip_force_schedule.h"
 #include "sim/trajectory.h"
@@ -29,6 +31,7 @@ struct Simulation::Impl {
 
   void drive();
   void free_motion();
+  std::vector<Contact> detect_now();
   void detect();
   void respond();
   void finish_record();
@@ -48,6 +51,7 @@ struct Simulation::Impl {
   StepRecord record;
   MechanicsTotals totals;
   std::vector<Contact> contacts;
+  std::vector<Contact> held;  // found at the start of the step (persisting_contacts.h)
   std::vector<ConstraintRow> rows;
   VecX impulse, violation_after;
   double seconds_dynamics = 0, seconds_detection = 0, seconds_response = 0;
@@ -108,18 +112,25 @@ void Simulation::Impl::free_motion() {
   }
 }
 
-void Simulation::Impl::detect() {
-  contacts.clear();
-  if (!proximity) return;
+// The contacts at the model's current positions.
+std::vector<Contact> Simulation::Impl::detect_now() {
   for (int c = 0; c < model.body_count(); ++c) {
     proximity->set_positions(body_component(c), model.body(c).positions());
   }
   for (int f = 0; f < model.chain_count(); ++f) {
     proximity->set_positions(model.chain_component(f), model.chain(f).positions());
   }
-  contacts = proximity->detect();
+  return proximity->detect();
+}
+
+void Simulation::Impl::detect() {
+  contacts.clear();
+  if (!proximity) return;
+  contacts = detect_now();
   record.epa_contacts = static_cast<int>(
       std::count_if(contacts.begin(), contacts.end(), [](const Contact& c) { return c.used_epa; }));
+  add_persisting_contacts(held, model, contacts);
+  keep_nearest_triangle_pairs(contacts);
 }
 
 void Simulation::Impl::respond() {
@@ -253,11 +264,14 @@ const StepRecord& Simulation::step() {
   s.record.time_s = s.step * s.scene.info.time_step_s;
   s.drive();
   Stopwatch clock;
+  if (s.proximity) s.held = s.detect_now();
+  double detection_ms = 1e3 * clock.seconds();
+  clock.restart();
   s.free_motion();
   s.record.ms_dynamics = 1e3 * clock.seconds();
   clock.restart();
   s.detect();
-  s.record.ms_detection = 1e3 * clock.seconds();
+  s.record.ms_detection = detection_ms + 1e3 * clock.seconds();
   clock.restart();
   s.respond();
   s.record.ms_response = 1e3 * clock.seconds();

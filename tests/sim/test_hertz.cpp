@@ -34,15 +34,15 @@ double hertz_force(double young, double poisson, double radius, double delta) {
   return 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(delta, 1.5);
 }
 
-// DISABLED (run with --gtest_also_run_disabled_tests; 7 min): with body-body rows along the
-// bisector of the outward normals (sim/contact_rows.cpp) the force follows Hertz while the patch
-// is small — 30.6 / 138 / 296 / 464 / 541 pN against Hertz's 21.3 / 124 / 271 / 453 / 555 pN at
-// δ = 0.016 / 0.052 / 0.088 / 0.124 / 0.142 um — but from about 1300 rows on (every pair of
-// triangles within alarm_distance of this fine mesh is one, most of them redundant) projected
-// Gauss-Seidel stops at its work limit of 1000 without converging, and the unconverged steps let
-// the surfaces sink into each other (audited gap −0.39 um; fitted exponent 0.96, 0.56 × Hertz at
-// δ/R = 0.1). Re-enable when contact patches of thousands of redundant rows converge.
-TEST(Hertz, DISABLED_TwoSpheresFollowTheHertzLaw) {
+// Measured (Release, on 2 cores shared with another run): exponent 1.479 over 59 steps, 2716 pN
+// against Hertz's 2623 pN at δ = 0.400 um (ratio 1.036), smallest audited gap 0.0027 um, every
+// step converged (at most 3625 sweeps' work, on patches of up to 934 rows), 187 s. Two things
+// made this pass: the pairs found at the start of a step are kept through the free motion, in
+// which these undamped, quasi-static balls spring back into each other by their whole
+// indentation (sim/persisting_contacts.h; without it the surfaces sank 0.05 um into each
+// other by δ = 0.14 um), and each triangle keeps only its nearest pair
+// (sim/contact_reduction.h), with the active rows solved directly (mechanics/pgs_subspace.h).
+TEST(Hertz, TwoSpheresFollowTheHertzLaw) {
   const auto start = std::chrono::steady_clock::now();
   Scene scene = test::validation_scene("hertz_spheres.toml");
   Geometry geometry = build_geometry(scene);

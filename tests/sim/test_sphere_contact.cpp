@@ -59,8 +59,21 @@ TEST(SphereContact, NoInterpenetrationAndASmoothlyRisingForce) {
   for (std::size_t i = first + 1; i <= last; ++i) {
     largest_jump = std::max(largest_jump, std::abs(samples[i].force_pn - samples[i - 1].force_pn));
   }
-  const double settled_change =
-      std::abs(samples.back().force_pn - samples[samples.size() - 11].force_pn);
+  // Settling is a drift of the mean; the rows' patch (each triangle's nearest partner,
+  // sim/contact_reduction.h) still changes as partners switch, which makes the force jitter by
+  // about 1 % step to step while the mean stays.
+  const auto mean_force = [&](std::size_t from, std::size_t to) {
+    double sum = 0;
+    for (std::size_t i = from; i < to; ++i) sum += samples[i].force_pn;
+    return sum / static_cast<double>(to - from);
+  };
+  const std::size_t n = samples.size();
+  const double settled_change = std::abs(mean_force(n - 10, n) - mean_force(n - 20, n - 10));
+  double held_low = INFINITY, held_high = 0;
+  for (std::size_t i = n - 20; i < n; ++i) {
+    held_low = std::min(held_low, samples[i].force_pn);
+    held_high = std::max(held_high, samples[i].force_pn);
+  }
   for (std::size_t i = 9; i < samples.size(); i += 10) {
     std::printf("step %3zu  delta %.4f um  force %8.1f pN  audited gap %.5f um  pgs %d\n", i + 1,
                 samples[i].approach_um, samples[i].force_pn, samples[i].gap_um,
@@ -68,10 +81,11 @@ TEST(SphereContact, NoInterpenetrationAndASmoothlyRisingForce) {
   }
   std::printf(
       "min audited gap %.5f um; first force at step %zu; force at the end of the approach "
-      "%.1f pN (delta %.3f um), settled %.1f pN (last 10 steps change %.2f pN); largest "
+      "%.1f pN (delta %.3f um), settled %.1f pN (mean of the last 10 steps against the 10 "
+      "before: %.2f pN; range over the last 20: %.1f pN); largest "
       "step-to-step change while approaching %.1f pN; PGS sweeps max %d, unconverged %d\n",
       min_gap, first + 1, samples[last].force_pn, samples[last].approach_um, final_force,
-      settled_change, largest_jump, iterations_max, unconverged);
+      settled_change, held_high - held_low, largest_jump, iterations_max, unconverged);
   EXPECT_GE(min_gap, 0.0);
   EXPECT_EQ(unconverged, 0);
   // Rising: from the first touch to the end of the approach by far more than any one step's
@@ -80,6 +94,7 @@ TEST(SphereContact, NoInterpenetrationAndASmoothlyRisingForce) {
   EXPECT_LT(largest_jump, 0.1 * final_force);
   // Held: the force settles (the damping of the approach is gone) and stays.
   EXPECT_LT(settled_change, 0.01 * final_force);
+  EXPECT_LT(held_high - held_low, 0.03 * final_force);
   EXPECT_LT(final_force, samples[last].force_pn);
 }
 
