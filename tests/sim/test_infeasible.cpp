@@ -1,55 +1,88 @@
-// A body whose driven core reaches its own surface, driven into a wall
-// (scenes/validation/core_against_wall.toml): while it is clear of the wall the steps are
-// feasible; once its target lies closer than the contact distance, every step is reported
-// infeasible, naming the cell, quickly, and the run goes on.
+// Steps that no forces can solve (issue 7: "an infeasible step (cores driven into each other, a
+// filopodium trapped) is detected and reported naming the cells"). In each scene the parts of
+// the surfaces that meet are kinematic (driven core nodes), so once their targets leave less
+// room than the contact distance asks for, every step must be flagged infeasible, naming the
+// cells, quickly (a certificate, not max_iterations), and the run must go on; before that every
+// step must be feasible.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <functional>
+#include <initializer_list>
+#include <string>
 
 #include "sim_fixtures.h"
 
 namespace filosim {
 namespace {
 
-TEST(Infeasible, ABodyDrivenIntoAWallIsReportedNamingTheCell) {
-  test::SceneRun run(test::validation_scene("core_against_wall.toml"));
+// Runs the scene to its end. `room` is how much more the kinematic geometry of a frame allows
+// than the contact distances need [µm]: > 0 means a solution exists.
+void expect_infeasible_once_out_of_room(
+    const char* file, const std::function<double(const test::SceneRun&, const Frame&)>& room,
+    std::initializer_list<const char*> named, int min_clear, int min_pressed) {
+  test::SceneRun run(test::validation_scene(file));
   const Scene& scene = run.scene();
-  const double cd = scene.solver.contact_distance_um;
-  int feasible_clear = 0, infeasible_pressed = 0, pressed = 0, iterations_max = 0;
+  int clear = 0, feasible_clear = 0, pressed = 0, infeasible_pressed = 0, iterations_max = 0;
   std::string names;
   for (long s = 0; s < total_steps(scene); ++s) {
     const StepRecord& r = run.sim().step();
-    const Frame f = run.now();
-    double front = INFINITY;
-    for (int n : run.geometry().cells[0].surface.nodes) {
-      front = std::min(front, f.body_positions[0](0, n));
-    }
-    // The plane is x = 0; the body's front should be kept at cd from it.
-    if (front > cd + 1e-9) {
+    if (room(run, run.now()) > 1e-9) {
+      ++clear;
       feasible_clear += !r.infeasible;
-    } else {
-      ++pressed;
-      infeasible_pressed += r.infeasible;
-      iterations_max = std::max(iterations_max, r.pgs_iterations);
-      if (r.infeasible) names = r.infeasible_cells;
-      EXPECT_NE(r.infeasible_cells.find("pressed"), std::string::npos) << r.step;
+      continue;
+    }
+    ++pressed;
+    infeasible_pressed += r.infeasible;
+    iterations_max = std::max(iterations_max, r.pgs_iterations);
+    if (r.infeasible) names = r.infeasible_cells;
+    for (const char* cell : named) {
+      EXPECT_NE(r.infeasible_cells.find(cell), std::string::npos) << r.step << ' ' << cell;
     }
   }
   std::printf(
-      "steps clear of the wall %d (feasible %d), pressed %d (reported infeasible %d, "
-      "naming \"%s\", PGS sweeps at most %d); totals: %ld infeasible of %ld steps\n",
-      total_steps(scene) > 0 ? static_cast<int>(total_steps(scene)) - pressed : 0, feasible_clear,
-      pressed, infeasible_pressed, names.c_str(), iterations_max,
+      "%s: steps with room %d (feasible %d), without %d (reported infeasible %d, naming \"%s\", "
+      "PGS sweeps at most %d); totals: %ld infeasible of %ld steps\n",
+      file, clear, feasible_clear, pressed, infeasible_pressed, names.c_str(), iterations_max,
       run.sim().totals().infeasible_steps, run.sim().totals().steps);
-  EXPECT_EQ(feasible_clear, static_cast<int>(total_steps(scene)) - pressed);
-  EXPECT_GE(feasible_clear, 3);
-  EXPECT_GE(pressed, 20);
+  EXPECT_EQ(feasible_clear, clear);
+  EXPECT_GE(clear, min_clear);
+  EXPECT_GE(pressed, min_pressed);
   EXPECT_EQ(infeasible_pressed, pressed);
   EXPECT_EQ(run.sim().totals().infeasible_steps, pressed);
   EXPECT_EQ(run.sim().totals().steps, total_steps(scene));
   EXPECT_LT(iterations_max, scene.solver.max_iterations / 10);
-  EXPECT_NE(names.find("cell 1"), std::string::npos);
+}
+
+// The extreme coordinate `axis` of cell `cell`'s surface nodes in frame f: largest if `top`.
+double surface_extreme(const test::SceneRun& run, const Frame& f, int cell, int axis, bool top) {
+  double out = top ? -INFINITY : INFINITY;
+  for (int n : run.geometry().cells[static_cast<std::size_t>(cell)].surface.nodes) {
+    const double v = f.body_positions[static_cast<std::size_t>(cell)](axis, n);
+    out = top ? std::max(out, v) : std::min(out, v);
+  }
+  return out;
+}
+
+TEST(Infeasible, ABodyDrivenIntoAWallIsReportedNamingTheCell) {
+  // The plane is x = 0; the body's front should be kept at cd from it.
+  expect_infeasible_once_out_of_room(
+      "core_against_wall.toml",
+      [](const test::SceneRun& run, const Frame& f) {
+        return surface_extreme(run, f, 0, 0, false) - run.scene().solver.contact_distance_um;
+      },
+      {"cell 1", "pressed"}, 3, 20);
+}
+
+TEST(Infeasible, CoresDrivenIntoEachOtherAreReportedNamingBothCells) {
+  expect_infeasible_once_out_of_room(
+      "cores_into_each_other.toml",
+      [](const test::SceneRun& run, const Frame& f) {
+        return surface_extreme(run, f, 1, 0, false) - surface_extreme(run, f, 0, 0, true) -
+               run.scene().solver.contact_distance_um;
+      },
+      {"cell 1", "cell 2", "left", "right"}, 3, 20);
 }
 
 }  // namespace
