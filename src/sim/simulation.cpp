@@ -265,7 +265,7 @@ const StepRecord& Simulation::step() {
   s.drive();
   Stopwatch clock;
   if (s.proximity) s.held = s.detect_now();
-  double detection_ms = 1e3 * clock.seconds();
+  const double detection_ms = 1e3 * clock.seconds();
   clock.restart();
   s.free_motion();
   s.record.ms_dynamics = 1e3 * clock.seconds();
