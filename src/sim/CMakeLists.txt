@@ -1,5 +1,5 @@
 filosim_add_module(sim
-  SOURCES contact_reduction.cpp contact_rows.cpp mechanical_model.cpp persisting_contacts.cpp root_attachment.cpp
+  SOURCES bisector_contacts.cpp contact_reduction.cpp contact_rows.cpp mechanical_model.cpp persisting_contacts.cpp root_attachment.cpp
           simulation.cpp
           step_record.cpp tip_force_schedule.cpp trajectory.cpp
   PUBLIC_DEPS filosim::mechanics filosim::collision filosim::geometry filosim::scene

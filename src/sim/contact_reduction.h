@@ -17,7 +17,10 @@ namespace filosim {
 
 /// Removes from `contacts` every triangle–triangle pair that is the nearest pair (smallest
 /// gap_um; ties to the earlier) of neither of its two triangles. Other pairs are kept; the order
-/// of those kept is unchanged.
+/// of those kept is unchanged. The gaps must be the rows' own (bisector_contacts.h): judged by
+/// the records' closest-point gaps, which stay unsigned where a vertex has slid past an edge,
+/// penetrating pairs lost to touching neighbours and the paper scenes' bodies sank up to
+/// 0.15 um into each other where they pressed hardest.
 void keep_nearest_triangle_pairs(std::vector<Contact>& contacts);
 
 }  // namespace filosim

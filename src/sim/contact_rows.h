@@ -2,9 +2,8 @@
 // Contact records as Signorini rows (ARCHITECTURE.md, "Contacts"): for a contact between points
 // p_a and p_b with normal n from a to b, δ = n·(p_b − p_a) − (r_a + r_b) − contact_distance, so
 // the row's entries are +n·w on b's nodes and −n·w on a's (translational DoFs; a driven core
-// node or an obstacle contributes nothing). Rows between two body surfaces (triangle against
-// triangle) take n along the bisector of the two outward normals instead (contact_rows.cpp says
-// why).
+// node or an obstacle contributes nothing). The stepper has put contacts between two body
+// surfaces along the bisector of their outward normals before (bisector_contacts.h says why).
 #include <vector>
 
 #include "collision/contact.h"

@@ -16,6 +16,7 @@
 #include "mechanics/constraint_warm_start.h"
 #include "mechanics/lcp_problem.h"
 #include "mechanics/pgs.h"
+#include "sim/bisector_contacts.h"
 #include "sim/contact_reduction.h"
 #include "sim/contact_rows.h"
 #include "sim/mechanical_model.h"
@@ -130,6 +131,7 @@ void Simulation::Impl::detect() {
   record.epa_contacts = static_cast<int>(
       std::count_if(contacts.begin(), contacts.end(), [](const Contact& c) { return c.used_epa; }));
   add_persisting_contacts(held, model, contacts);
+  put_body_pairs_along_bisector(contacts, model);
   keep_nearest_triangle_pairs(contacts);
 }
 

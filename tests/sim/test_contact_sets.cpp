@@ -5,6 +5,8 @@
 #include <algorithm>
 
 #include "geometry/build_geometry.h"
+#include "geometry/closest_points.h"
+#include "sim/bisector_contacts.h"
 #include "sim/contact_reduction.h"
 #include "sim/mechanical_model.h"
 #include "sim/persisting_contacts.h"
@@ -99,6 +101,83 @@ TEST(PersistingContacts, HeldPairsMoveToTheCurrentPositionsAndAreNotDoubled) {
   EXPECT_FALSE(moved.used_epa);
   EXPECT_EQ(moved.a.primitive, 4);
   EXPECT_EQ(moved.b.primitive, 9);
+}
+
+// The triangle of body `cell`'s surface whose centroid is furthest along `direction`.
+int extreme_triangle(const Geometry& g, const MechanicalModel& model, int cell,
+                     const Vec3& direction) {
+  const auto& t = g.cells[static_cast<std::size_t>(cell)].surface.triangles;
+  const Mat3X& x = model.body(cell).positions();
+  int best = 0;
+  double best_value = -INFINITY;
+  for (Eigen::Index k = 0; k < t.cols(); ++k) {
+    const double v = direction.dot(x.col(t(0, k)) + x.col(t(1, k)) + x.col(t(2, k)));
+    if (v > best_value) {
+      best_value = v;
+      best = static_cast<int>(k);
+    }
+  }
+  return best;
+}
+
+Contact triangle_contact(const Geometry& g, int ta, int tb) {
+  Contact c = triangles(ta, tb, 0.0);
+  for (int i = 0; i < 3; ++i) {
+    c.a.nodes[static_cast<std::size_t>(i)] = g.cells[0].surface.triangles(i, ta);
+    c.b.nodes[static_cast<std::size_t>(i)] = g.cells[1].surface.triangles(i, tb);
+  }
+  return c;
+}
+
+// Two spheres side by side along x: the pole triangles facing each other get the bisector of
+// their outward normals and the gap between their facing points along it, which is at least
+// their distance; a pair whose triangles do not face each other along the bisector is dropped;
+// a capsule contact is untouched.
+TEST(BisectorContacts, FacingTrianglesGetTheGapAlongTheBisectorOthersAreDropped) {
+  const Scene scene = test::validation_scene("two_spheres_contact.toml");
+  const Geometry geometry = build_geometry(scene);
+  const MechanicalModel model(scene, geometry);
+  const int pole_a = extreme_triangle(geometry, model, 0, Vec3::UnitX());
+  const int pole_b = extreme_triangle(geometry, model, 1, -Vec3::UnitX());
+  const int top_b = extreme_triangle(geometry, model, 1, Vec3::UnitY());
+  Contact other;
+  other.a = side(0, 3, PrimitiveKind::triangle);
+  other.b = side(2, 0, PrimitiveKind::segment);
+  other.gap_um = 0.7;
+  std::vector<Contact> contacts = {triangle_contact(geometry, pole_a, pole_b), other,
+                                   triangle_contact(geometry, pole_a, top_b)};
+  put_body_pairs_along_bisector(contacts, model);
+  ASSERT_EQ(contacts.size(), 2u);
+  const Contact& c = contacts[0];
+  const Mat3X& xa = model.body(0).positions();
+  const Mat3X& xb = model.body(1).positions();
+  const auto& ta = geometry.cells[0].surface.triangles;
+  const auto& tb = geometry.cells[1].surface.triangles;
+  const Vec3 na = (xa.col(ta(1, pole_a)) - xa.col(ta(0, pole_a)))
+                      .cross(xa.col(ta(2, pole_a)) - xa.col(ta(0, pole_a)))
+                      .normalized();
+  const Vec3 nb = (xb.col(tb(1, pole_b)) - xb.col(tb(0, pole_b)))
+                      .cross(xb.col(tb(2, pole_b)) - xb.col(tb(0, pole_b)))
+                      .normalized();
+  EXPECT_LT((c.normal - (na - nb).normalized()).norm(), 1e-12);
+  Vec3 pa = Vec3::Zero(), pb = Vec3::Zero();
+  for (int i = 0; i < 3; ++i) {
+    pa += c.a.weights[i] * xa.col(ta(i, pole_a));
+    pb += c.b.weights[i] * xb.col(tb(i, pole_b));
+  }
+  EXPECT_LT((pa - c.a.point_um).norm(), 1e-12);
+  EXPECT_LT((pb - c.b.point_um).norm(), 1e-12);
+  EXPECT_NEAR(c.gap_um, c.normal.dot(pb - pa), 1e-12);
+  // The facing points lie on a line along n: p_b − p_a is parallel to it.
+  EXPECT_LT((pb - pa - c.gap_um * c.normal).norm(), 1e-9);
+  const auto closest = closest_triangle_triangle(xa.col(ta(0, pole_a)), xa.col(ta(1, pole_a)),
+                                                 xa.col(ta(2, pole_a)), xb.col(tb(0, pole_b)),
+                                                 xb.col(tb(1, pole_b)), xb.col(tb(2, pole_b)));
+  const double distance = closest.distance;
+  EXPECT_GE(c.gap_um, distance - 1e-12);
+  EXPECT_GT(c.gap_um, 0.0);
+  EXPECT_EQ(contacts[1].b.kind, PrimitiveKind::segment);
+  EXPECT_EQ(contacts[1].gap_um, 0.7);
 }
 
 }  // namespace

@@ -79,7 +79,7 @@ TEST(Infeasible, CoresDrivenIntoEachOtherAreReportedNamingBothCells) {
   expect_infeasible_once_out_of_room(
       "cores_into_each_other.toml",
       [](const test::SceneRun& run, const Frame& f) {
-        return surface_extreme(run, f, 1, 0, false) - surface_extreme(run, f, 0, 0, true) -
+        return test::surface_gap_um(run.body_surface(f, 0), run.body_surface(f, 1)) -
                run.scene().solver.contact_distance_um;
       },
       {"cell 1", "cell 2", "left", "right"}, 3, 20);

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "collision/internal/directional_depth.h"
+#include "collision/directional_depth.h"
 #include "geometry/closest_points.h"
 
 namespace filosim {

@@ -4,7 +4,7 @@
 
 #include <BulletCollision/CollisionShapes/btTriangleShape.h>
 
-#include "collision/internal/directional_depth.h"
+#include "collision/directional_depth.h"
 #include "geometry/closest_points.h"
 
 namespace filosim {

@@ -1,4 +1,4 @@
-#include "collision/internal/directional_depth.h"
+#include "collision/directional_depth.h"
 
 #include <algorithm>
 #include <cassert>
