@@ -19,7 +19,8 @@
 // Gauss–Seidel alone (soft modes held only by a small mass). It is taken as soon as a sweep
 // leaves the set of pressed contacts unchanged, and at least every subspace_interval sweeps; an
 // interval whose step does not halve the best residual doubles. Its conjugate gradients are
-// preconditioned by diag(W), so they too are invariant under the rescaling above.
+// preconditioned by diag(W) and its direct solves work on the unit-diagonal block, so they too
+// are invariant under the rescaling above.
 //
 // Stops when every row's residual (row_residual()) is ≤ tolerance × contact_distance, when a
 // certificate (lcp_certificate.h) proves that no λ can meet that rule, at max_iterations (sweeps

@@ -21,7 +21,7 @@ constexpr int kRounds = 64;
 // Active sets up to this size are solved directly (dense Cholesky of the scaled block, a few
 // MB and at most about a second); larger ones by conjugate gradients.
 constexpr Eigen::Index kDirectRows = 3000;
-// The direct solve's regularisation of the unit-diagonal block, and its refinements (below).
+// The direct solve's shift of the unit-diagonal block (solve_active_direct).
 constexpr double kRegularization = 1e-8;
 
 // The rows solved as equations: equalities and pressed contacts, if W has a diagonal there
@@ -214,10 +214,10 @@ SubspaceStep subspace_step(const LcpProblem& problem, double threshold_um, int b
     const std::vector<Eigen::Index> active = active_rows(problem, impulse, diag);
     if (active.empty()) break;
     VecX target;
-    const int left = budget - step.cg_iterations;
-    const bool direct = static_cast<Eigen::Index>(active.size()) <= kDirectRows &&
-                        solve_active_direct(problem, active, diag, threshold_um, left, impulse,
-                                            violation, target, step.cg_iterations);
+    const bool direct =
+        static_cast<Eigen::Index>(active.size()) <= kDirectRows &&
+        solve_active_direct(problem, active, diag, threshold_um, budget - step.cg_iterations,
+                            impulse, violation, target, step.cg_iterations);
     if (!direct && !solve_active(problem, active, diag, threshold_um, budget - step.cg_iterations,
                                  impulse, violation, target, step.cg_iterations)) {
       break;
