@@ -94,6 +94,12 @@ void SparseCholesky::analyze(const SparseUpper& upper) {
   if (cholmod_->factor == nullptr) throw NumericalError("CHOLMOD analysis returned no factor");
   size_ = upper.rows();
   nonzeros_ = upper.nonZeros();
+  // The fill-reducing order is fixed by the analysis: P A Pᵀ = L Lᵀ moves row Perm[i] to i.
+  const int* perm = static_cast<const int*>(cholmod_->factor->Perm);
+  inverse_permutation_.assign(static_cast<std::size_t>(size_), 0);
+  for (Eigen::Index i = 0; i < size_; ++i) {
+    inverse_permutation_[static_cast<std::size_t>(perm[i])] = static_cast<int>(i);
+  }
   status_ = CholeskyStatus::not_factorized;
 }
 
@@ -158,22 +164,12 @@ MatX SparseCholesky::inverse_quadratic_form(
   assert(status_ == CholeskyStatus::ok && rows.cols() == size_);
   const Eigen::Index k = rows.rows();
   if (k == 0) return MatX(0, 0);
-  const cholmod_factor& f = *cholmod_->factor;
-  if (!f.is_ll) {
-    const MatX rhs = MatX(rows.transpose());
-    MatX x(size_, k);
-    solve(rhs, x);
-    return rows * x;
-  }
-  // P Bᵀ: row Perm[i] of Bᵀ becomes row i.
-  std::vector<int> inverse(static_cast<size_t>(size_));
-  const int* perm = static_cast<const int*>(f.Perm);
-  for (Eigen::Index i = 0; i < size_; ++i)
-    inverse[static_cast<size_t>(perm[i])] = static_cast<int>(i);
-  MatX permuted = MatX::Zero(size_, k);
+  // The analysis is forced supernodal (Cholmod()), and CHOLMOD's supernodal factors are LLᵀ.
+  assert(cholmod_->factor->is_ll);
+  MatX permuted = MatX::Zero(size_, k);  // P Bᵀ
   for (Eigen::Index r = 0; r < k; ++r) {
     for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, r); it; ++it) {
-      permuted(inverse[static_cast<size_t>(it.col())], r) += it.value();
+      permuted(inverse_permutation_[static_cast<std::size_t>(it.col())], r) += it.value();
     }
   }
   const double* y = substitute(CHOLMOD_L, permuted);

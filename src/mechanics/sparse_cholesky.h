@@ -6,6 +6,7 @@
 #include <Eigen/SparseCore>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "common/types.h"
 
@@ -53,8 +54,7 @@ class SparseCholesky {
 
   /// B A⁻¹ Bᵀ (k × k) for sparse rows B (k × size()). With the supernodal factor P A Pᵀ = L Lᵀ
   /// this is Yᵀ Y with Y = L⁻¹ P Bᵀ: one triangular substitution instead of two, and exactly
-  /// symmetric. A simplicial LDLᵀ factor (not used by filosim) takes two solves. Same
-  /// concurrency rule as solve().
+  /// symmetric. Same concurrency rule as solve().
   MatX inverse_quadratic_form(const Eigen::SparseMatrix<double, Eigen::RowMajor>& rows) const;
 
   /// What the analysis chose: "amd", "metis", "nesdis", ... and whether it is supernodal.
@@ -71,6 +71,7 @@ class SparseCholesky {
   std::unique_ptr<Cholmod> cholmod_;
   Eigen::Index size_ = 0;
   Eigen::Index nonzeros_ = 0;
+  std::vector<int> inverse_permutation_;  ///< of the analysis' fill-reducing order
   CholeskyStatus status_ = CholeskyStatus::not_factorized;
 };
 
