@@ -11,6 +11,9 @@ filosim_add_module(mechanics
           tet_mass.cpp
           tet_rotation.cpp
           tet_system_matrix.cpp
+          # the warped compliance mode: rest compliance by node, free motion by PCG
+          preconditioned_cg.cpp
+          rest_compliance.cpp
           # filopodia: corotational Timoshenko beams, block Thomas
           beam_chain.cpp
           beam_element.cpp

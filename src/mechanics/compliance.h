@@ -14,6 +14,7 @@
 // Component::apply_impulse(H_cᵀ λ_c): one more back-substitution per component (~2 nnz(L) flops
 // for a body, O(36 n) for a beam chain), the only way the Component interface moves a component
 // (rotations advance through its exponential map).
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -61,6 +62,8 @@ class Compliance {
     SparseRowMatrix jacobian;        ///< H_c
   };
   const PerComponent& of(int component) const;
+  /// Runs task(t) for every t < touched_.size(), in parallel, one task each.
+  void for_each_touched(const std::function<void(std::size_t)>& task) const;
   VecX local_impulse(const PerComponent& pc, const Eigen::Ref<const VecX>& impulse) const;
 
   Eigen::Index row_count_ = 0;

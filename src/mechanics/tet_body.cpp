@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <sstream>
 
 #include "common/error.h"
+#include "mechanics/preconditioned_cg.h"
 #include "mechanics/tet_core.h"
 #include "mechanics/tet_mass.h"
 
@@ -100,7 +102,8 @@ TetBody::TetBody(TetMesh mesh, const Material& material, const TetBodySettings& 
       pattern_(mesh_.tets, mesh_.node_count()),
       core_nodes_(settings.core_nodes),
       free_index_(free_indices(mesh_.node_count(), core_nodes_)),
-      system_(pattern_, free_index_) {
+      system_(pattern_, free_index_),
+      compliance_mode_(settings.compliance) {
   check_parameters(material, settings);
   for (Eigen::Index i = 0; i < mesh_.node_count(); ++i) {
     if (pattern_.diagonal(i) < 0) {
@@ -132,6 +135,80 @@ TetBody::TetBody(TetMesh mesh, const Material& material, const TetBodySettings& 
   raised_count_ =
       apply_mass_floor(masses_, stiffness_diagonal, settings.min_mass_ratio, settings.time_step_s);
   cholesky_.analyze(system_.matrix());
+  if (compliance_mode_ == ComplianceMode::warped) {
+    rest_blocks_ = blocks_;
+    factorize_rest_system(settings.time_step_s);
+    update_node_rotations();
+  }
+}
+
+void TetBody::factorize_rest_system(double h) {
+  system_.fill(rest_blocks_, masses_, 1.0 + h * rayleigh_mass_per_s_,
+               h * rayleigh_stiffness_s_ + h * h);
+  rest_compliance_.factorize(system_.matrix());
+  rest_step_s_ = h;
+}
+
+void TetBody::update_node_rotations() {
+  node_rotations_.resize(static_cast<size_t>(free_node_count_));
+  tbb::parallel_for(
+      tbb::blocked_range<Eigen::Index>(0, node_count()),
+      [&](const tbb::blocked_range<Eigen::Index>& range) {
+        for (Eigen::Index i = range.begin(); i != range.end(); ++i) {
+          const Eigen::Index d = dof_index(i);
+          if (d < 0) continue;
+          Mat3 sum = Mat3::Zero();
+          for (int k = incidence_begin_[static_cast<size_t>(i)];
+               k < incidence_begin_[static_cast<size_t>(i) + 1]; ++k) {
+            sum +=
+                state_.polar[static_cast<size_t>(incidences_[static_cast<size_t>(k)] / 4)].rotation;
+          }
+          node_rotations_[static_cast<size_t>(d / 3)] = polar_rotation(sum).rotation;
+        }
+      });
+}
+
+void TetBody::rotate_free(Eigen::Ref<MatX> v, bool transpose) const {
+  for (Eigen::Index f = 0; f < free_node_count_; ++f) {
+    const Mat3& r = node_rotations_[static_cast<size_t>(f)];
+    if (transpose) {
+      v.middleRows<3>(3 * f) = (r.transpose() * v.middleRows<3>(3 * f)).eval();
+    } else {
+      v.middleRows<3>(3 * f) = (r * v.middleRows<3>(3 * f)).eval();
+    }
+  }
+}
+
+void TetBody::warped_solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const {
+  MatX rotated = rhs;
+  rotate_free(rotated, /*transpose=*/true);
+  rest_compliance_.solve(rotated, out);
+  rotate_free(out, /*transpose=*/false);
+}
+
+StepStatus TetBody::solve_free_motion(const VecX& b_free, VecX& dv_free) {
+  const auto factor_and_solve = [&]() {
+    const CholeskyStatus factor_status = cholesky_.factorize(system_.matrix());
+    if (factor_status == CholeskyStatus::not_finite) return StepStatus::not_finite;
+    if (factor_status != CholeskyStatus::ok) return StepStatus::not_positive_definite;
+    ++factorizations_;
+    dv_free = cholesky_.solve(b_free);
+    return StepStatus::ok;
+  };
+  last_iterations_ = 0;
+  if (compliance_mode_ == ComplianceMode::exact) return factor_and_solve();
+  // Ã⁻¹ preconditions this step's A (see the header).
+  const SparseUpper& a = system_.matrix();
+  const PcgResult pcg =
+      solve_pcg([&](const VecX& v, VecX& out) { out = a.selfadjointView<Eigen::Upper>() * v; },
+                [&](const VecX& r, VecX& out) {
+                  out.resize(r.size());
+                  warped_solve(r, out);
+                },
+                b_free, dv_free, free_motion_tolerance, free_motion_max_iterations);
+  last_iterations_ = pcg.iterations;
+  if (pcg.converged) return StepStatus::ok;
+  return factor_and_solve();
 }
 
 void TetBody::evaluate_elements(const Mat3X& x, ElementState& state) const {
@@ -212,12 +289,16 @@ StepStatus TetBody::free_motion(double h) {
   }
   evaluate_elements(positions_, state_);
   pattern_.assemble(rest_, state_.rotated_gradients, lame_, blocks_);
+  if (compliance_mode_ == ComplianceMode::warped) {
+    if (h != rest_step_s_) factorize_rest_system(h);
+    update_node_rotations();
+  }
   const double alpha = 1.0 + h * rayleigh_mass_per_s_;
   const double beta = h * rayleigh_stiffness_s_ + h * h;
   system_.fill(blocks_, masses_, alpha, beta);
-  const CholeskyStatus factor_status = cholesky_.factorize(system_.matrix());
-  if (factor_status == CholeskyStatus::not_finite) return StepStatus::not_finite;
-  if (factor_status != CholeskyStatus::ok) return StepStatus::not_positive_definite;
+  for (Eigen::Index k = 0; k < system_.matrix().nonZeros(); ++k) {
+    if (!std::isfinite(system_.matrix().valuePtr()[k])) return StepStatus::not_finite;
+  }
 
   // b = h (f_ext + f_el − D v − h K v), D v + h K v = r_M M v + (r_K + h) K v.
   const VecX v = flat(velocities_);
@@ -236,7 +317,9 @@ StepStatus TetBody::free_motion(double h) {
   }
   const VecX b_free = free_part(b - system_times(dv, alpha, beta));
   if (!b_free.allFinite()) return StepStatus::not_finite;
-  const VecX dv_free = cholesky_.solve(b_free);
+  VecX dv_free;
+  const StepStatus solved = solve_free_motion(b_free, dv_free);
+  if (solved != StepStatus::ok) return solved;
   if (!dv_free.allFinite()) return StepStatus::not_finite;
   set_free_part(dv_free, dv);
 
@@ -258,17 +341,42 @@ StepStatus TetBody::free_motion(double h) {
 }
 
 void TetBody::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const {
-  cholesky_.solve(rhs, out);
+  if (compliance_mode_ == ComplianceMode::warped) {
+    warped_solve(rhs, out);
+  } else {
+    cholesky_.solve(rhs, out);
+  }
 }
 
 MatX TetBody::compliance(const SparseRowMatrix& rows) const {
-  return cholesky_.inverse_quadratic_form(rows);
+  if (compliance_mode_ == ComplianceMode::exact) return cholesky_.inverse_quadratic_form(rows);
+  // H Ã⁻¹ Hᵀ = (H R) A₀⁻¹ (H R)ᵀ: each node's three entries of a row rotated by R_iᵀ. The
+  // columns of a row are ascending, so a node's entries are consecutive.
+  std::vector<Eigen::Triplet<double>> rotated;
+  rotated.reserve(static_cast<size_t>(3 * rows.nonZeros()));
+  for (Eigen::Index r = 0; r < rows.rows(); ++r) {
+    SparseRowMatrix::InnerIterator it(rows, r);
+    while (it) {
+      const Eigen::Index node = it.col() / 3;
+      Vec3 entry = Vec3::Zero();
+      for (; it && it.col() / 3 == node; ++it) entry[it.col() % 3] += it.value();
+      const Vec3 rest_frame = node_rotations_[static_cast<size_t>(node)].transpose() * entry;
+      for (int k = 0; k < 3; ++k) {
+        rotated.emplace_back(static_cast<int>(r), static_cast<int>(3 * node + k), rest_frame[k]);
+      }
+    }
+  }
+  SparseRowMatrix rest_rows(rows.rows(), rows.cols());
+  rest_rows.setFromTriplets(rotated.begin(), rotated.end());
+  return rest_compliance_.quadratic_form(rest_rows);
 }
 
 void TetBody::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) {
   assert(generalized_impulse.size() == dof_count() && last_step_s_ > 0.0);
   VecX dv = VecX::Zero(3 * node_count());
-  set_free_part(cholesky_.solve(VecX(generalized_impulse)), dv);
+  MatX dv_free(dof_count(), 1);
+  solve(generalized_impulse, dv_free);
+  set_free_part(dv_free.col(0), dv);
   const Eigen::Map<const Mat3X> dv_nodes(dv.data(), 3, node_count());
   velocities_ += dv_nodes;
   positions_ += last_step_s_ * dv_nodes;

@@ -4,10 +4,28 @@
 // (mechanics/component.h for the system and its sign convention; paper Sect. 2.2–2.3), solved
 // with CHOLMOD. A kinematic core (tet_core.h) is prescribed each step and eliminated, so the
 // system over the free nodes is SPD with no rigid mode.
+//
+// Two compliance modes (solver.compliance, docs/scene-format.md):
+// - exact: A is factorised every step; the free motion, the compliance H A⁻¹ Hᵀ and the
+//   correction A⁻¹ Hᵀ λ all use that factor.
+// - warped: the constraint layer sees Ã = R A₀ Rᵀ, with A₀ the rest system matrix (factorised
+//   once) and R the block-diagonal matrix of per-node rotations (each node's rotation nearest
+//   to the sum of its tetrahedra's corotational rotations at the step's start). The compliance
+//   H Ã⁻¹ Hᵀ comes from A₀'s cached node blocks (rest_compliance.h) and the correction is
+//   Ã⁻¹ Hᵀ λ, so the constraints are met exactly for the correction applied; what differs from
+//   exact is how the correction spreads through the body (Saupin, Duriez & Cotin 2008). The
+//   free motion is still the exact implicit step with this step's A, solved by conjugate
+//   gradients preconditioned with Ã⁻¹ to a relative residual of free_motion_tolerance (its
+//   error moves a node by about 1e-8 of one step's velocity change times h, far below the
+//   constraint tolerance): A and Ã differ only where element rotations differ from their
+//   nodes', so a few iterations suffice (6 on average in the paper's two-cell scene at 1e-10).
+//   If they have not converged in free_motion_max_iterations, A is factorised and solved
+//   directly; factorizations() counts those steps.
 #include <vector>
 
 #include "geometry/tet_mesh.h"
 #include "mechanics/component.h"
+#include "mechanics/rest_compliance.h"
 #include "mechanics/sparse_cholesky.h"
 #include "mechanics/tet_block_pattern.h"
 #include "mechanics/tet_element.h"
@@ -16,12 +34,17 @@
 
 namespace filosim {
 
+/// The warped mode's free-motion solver (see the file comment).
+inline constexpr double free_motion_tolerance = 1e-8;
+inline constexpr int free_motion_max_iterations = 50;
+
 struct TetBodySettings {
   double time_step_s = 0.01;     ///< h the mass floor is computed for [s], > 0
   double min_mass_ratio = 0.01;  ///< floor m_i >= ratio h² K_ii (SolverSettings); >= 0
   /// Kinematic nodes (select_core_nodes); empty: every node is free (the system then has the
   /// rigid modes, held only by mass).
   std::vector<Eigen::Index> core_nodes;
+  ComplianceMode compliance = ComplianceMode::exact;  ///< see the file comment
 };
 
 class TetBody final : public Component {
@@ -36,7 +59,9 @@ class TetBody final : public Component {
   Eigen::Index dof_count() const override { return 3 * free_node_count_; }
   StepStatus free_motion(double h) override;
   void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const override;
-  /// One forward substitution with the CHOLMOD factor (SparseCholesky::inverse_quadratic_form).
+  /// exact: one forward substitution with this step's factor
+  /// (SparseCholesky::inverse_quadratic_form); warped: H Ã⁻¹ Hᵀ from the rest compliance cache.
+  /// solve(), compliance() and apply_impulse() use the same operator (A⁻¹ or Ã⁻¹).
   MatX compliance(const SparseRowMatrix& rows) const override;
   void apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) override;
   double kinetic_energy() const override;
@@ -84,6 +109,14 @@ class TetBody final : public Component {
   /// von Mises stress per tetrahedron at the current positions [Pa].
   VecX von_mises_stress() const;
 
+  ComplianceMode compliance_mode() const { return compliance_mode_; }
+  /// Conjugate-gradient iterations of the last free motion (0 when it was solved directly),
+  /// factorisations of A so far (one per step in the exact mode), and the nodes whose rest
+  /// compliance is cached (warped mode).
+  int last_free_motion_iterations() const { return last_iterations_; }
+  long factorizations() const { return factorizations_; }
+  Eigen::Index rest_compliance_nodes() const { return rest_compliance_.cached_nodes(); }
+
  private:
   // Per tetrahedron at some positions: rotation, rotated shape gradients, nodal forces.
   struct ElementState {
@@ -97,6 +130,12 @@ class TetBody final : public Component {
   VecX mass_times(const VecX& v) const;
   VecX system_times(const VecX& dv, double alpha, double beta) const;  // (α M + β K) Δv, 3n
   VecX free_part(const VecX& full) const;                              // 3n -> dof_count()
+  void factorize_rest_system(double h);  // warped: A₀ for time step h
+  void update_node_rotations();          // warped: node_rotations_ from state_.polar
+  // warped: out = Ã⁻¹ rhs = R A₀⁻¹ Rᵀ rhs over the free DoFs, column by column.
+  void warped_solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const;
+  void rotate_free(Eigen::Ref<MatX> v, bool transpose) const;  // v ← R v or Rᵀ v
+  StepStatus solve_free_motion(const VecX& b_free, VecX& dv_free);
   void set_free_part(const VecX& free, VecX& full) const;  // dof_count() -> 3n, core untouched
 
   TetMesh mesh_;
@@ -124,6 +163,14 @@ class TetBody final : public Component {
   double last_beta_ = 0.0;    // h r_K + h² of the last step
   ElementState state_;        // at the positions of the last free_motion()
   std::vector<Mat3> blocks_;  // K at those positions
+
+  ComplianceMode compliance_mode_;
+  std::vector<Mat3> rest_blocks_;           // warped: K₀, for A₀ of another time step
+  double rest_step_s_ = 0.0;                // warped: the h that A₀ was built for
+  mutable RestCompliance rest_compliance_;  // warped: its cache grows in compliance()
+  std::vector<Mat3> node_rotations_;        // warped: per free node
+  int last_iterations_ = 0;
+  long factorizations_ = 0;
 };
 
 }  // namespace filosim

@@ -1,11 +1,37 @@
 #include "mechanics/tet_rotation.h"
 
 #include <Eigen/LU>
+
 #include <Eigen/SVD>
+#include <cmath>
 
 namespace filosim {
 
-PolarRotation polar_rotation(const Mat3& deformation_gradient) {
+namespace {
+
+// The polar rotation by scaled Newton iteration, or nothing if it does not settle.
+bool newton_polar_rotation(const Mat3& f, Mat3& rotation) {
+  Mat3 x = f;
+  for (int k = 0; k < 30; ++k) {
+    const double det = x.determinant();
+    const Mat3 inverse_transpose = x.inverse().transpose();
+    // The scaling speeds up the first steps of a large stretch; near a rotation it is 1.
+    const double gamma = std::abs(det - 1.0) > 1e-3 ? std::cbrt(1.0 / std::abs(det)) : 1.0;
+    const Mat3 next = 0.5 * (gamma * x + inverse_transpose / gamma);
+    const double change = (next - x).cwiseAbs().maxCoeff();
+    x = next;
+    // The error after a step is about the square of the step before it times a constant that
+    // grows with F's condition (quadratic convergence), so a step of 1e-11 leaves x at
+    // rounding level for every F that the determinant test lets through.
+    if (change <= 1e-11) {
+      rotation = x;
+      return true;
+    }
+  }
+  return false;
+}
+
+PolarRotation svd_polar_rotation(const Mat3& deformation_gradient) {
   const Eigen::JacobiSVD<Mat3> svd(deformation_gradient, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Mat3 u = svd.matrixU();
   Mat3 v = svd.matrixV();
@@ -24,8 +50,23 @@ PolarRotation polar_rotation(const Mat3& deformation_gradient) {
   p.rotation = u * v.transpose();
   p.stretch = v * sigma.asDiagonal() * v.transpose();
   p.stretch = 0.5 * (p.stretch + p.stretch.transpose()).eval();
-  p.signed_singular_values = sigma;
   return p;
+}
+
+}  // namespace
+
+PolarRotation polar_rotation(const Mat3& deformation_gradient) {
+  const Mat3& f = deformation_gradient;
+  // |F|³/3^(3/2) bounds det F (AM–GM on the singular values), so the test is scale-free.
+  const double norm = f.norm();
+  PolarRotation p;
+  if (f.determinant() > 1e-3 * norm * norm * norm / 5.196152422706632 &&
+      newton_polar_rotation(f, p.rotation)) {
+    p.stretch = p.rotation.transpose() * f;
+    p.stretch = 0.5 * (p.stretch + p.stretch.transpose()).eval();
+    return p;
+  }
+  return svd_polar_rotation(f);
 }
 
 Mat3 polar_rotation_differential(const PolarRotation& polar, const Mat3& deformation_change) {

@@ -81,7 +81,8 @@ struct Effects {
 };
 
 enum class Engine { fem, rigid };
-enum class ComplianceMode { exact };
+/// How the constraint layer gets a body's compliance (mechanics/tet_body.h).
+enum class ComplianceMode { exact, warped };
 
 struct SolverSettings {
   Engine engine = Engine::fem;
@@ -90,7 +91,7 @@ struct SolverSettings {
   bool warm_start = true;
   double alarm_distance_um = 0.3;     ///< pairs closer than this get a contact row; > contact
   double contact_distance_um = 0.01;  ///< gap kept between surfaces; > 0
-  ComplianceMode compliance = ComplianceMode::exact;
+  ComplianceMode compliance = ComplianceMode::warped;
   int threads = 0;               ///< 0 = all cores
   double min_mass_ratio = 0.01;  ///< mass floor m >= c h² K_ii; >= 0
   bool operator==(const SolverSettings&) const = default;

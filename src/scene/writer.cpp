@@ -207,8 +207,8 @@ std::string write_resolved_scene(const Scene& s) {
       << "\nmax_iterations = " << v.max_iterations << "\nwarm_start = " << boolean(v.warm_start)
       << "\nalarm_distance = " << q(v.alarm_distance_um, Dimension::length)
       << "\ncontact_distance = " << q(v.contact_distance_um, Dimension::length)
-      << "\ncompliance = \"exact\"\nthreads = " << v.threads
-      << "\nmin_mass_ratio = " << num(v.min_mass_ratio) << "\n";
+      << "\ncompliance = \"" << (v.compliance == ComplianceMode::exact ? "exact" : "warped")
+      << "\"\nthreads = " << v.threads << "\nmin_mass_ratio = " << num(v.min_mass_ratio) << "\n";
   for (const auto& [name, m] : s.materials) {
     out << "\n[materials." << str(name) << "]\nyoung = " << q(m.young_pa, Dimension::pressure)
         << "\npoisson = " << num(m.poisson)

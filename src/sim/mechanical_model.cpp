@@ -12,6 +12,7 @@ MechanicalModel::MechanicalModel(const Scene& scene, const Geometry& geometry) {
     TetBodySettings settings;
     settings.time_step_s = h;
     settings.min_mass_ratio = scene.solver.min_mass_ratio;
+    settings.compliance = scene.solver.compliance;
     settings.core_nodes = select_core_nodes(cell.mesh, spec.trajectory.core_radius_um);
     bodies_.push_back(
         std::make_unique<TetBody>(cell.mesh, scene.material(spec.material), settings));

@@ -4,8 +4,11 @@
 
 namespace filosim {
 
-void MechanicsTotals::add(const StepRecord& r, int max_iterations) {
+void MechanicsTotals::add(const StepRecord& r, int max_iterations, int bodies) {
   ++steps;
+  body_steps += bodies;
+  body_cg_iterations_sum += r.body_cg_iterations;
+  body_factorizations += r.body_factorizations;
   contacts_total += r.contacts;
   max_penetration_um = std::max(max_penetration_um, r.max_penetration_um);
   max_attachment_error_um = std::max(max_attachment_error_um, r.max_attachment_error_um);

@@ -26,6 +26,11 @@ struct StepRecord {
   double ms_detection = 0.0;
   double ms_response = 0.0;
   int epa_contacts = 0;
+  /// Bodies' free motion: conjugate-gradient iterations summed over the bodies (warped mode),
+  /// and the bodies whose system matrix was factorised this step (every body in the exact
+  /// mode; in the warped mode those whose iterations did not converge).
+  int body_cg_iterations = 0;
+  int body_factorizations = 0;
 };
 
 struct MechanicsTotals {
@@ -38,9 +43,15 @@ struct MechanicsTotals {
   long steps_at_max_iterations = 0;
   long infeasible_steps = 0;
   long epa_contacts = 0;
+  long body_steps = 0;  ///< bodies × steps
+  double body_cg_iterations_sum = 0.0;
+  long body_factorizations = 0;
 
-  void add(const StepRecord& r, int max_iterations);
+  void add(const StepRecord& r, int max_iterations, int bodies);
   double pgs_iterations_mean() const { return steps > 0 ? pgs_iterations_sum / steps : 0.0; }
+  double body_cg_iterations_mean() const {
+    return body_steps > 0 ? body_cg_iterations_sum / body_steps : 0.0;
+  }
 };
 
 /// One row of contacts.csv: a pair of components in contact at the end of a frame.

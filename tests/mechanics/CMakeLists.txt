@@ -13,6 +13,7 @@ filosim_add_test_suite(mechanics
           test_tet_element.cpp
           test_tet_patch.cpp
           test_tet_relaxation.cpp
+          test_tet_warped.cpp
           beam_test_support.cpp
           test_beam_cantilever.cpp
           test_beam_chain.cpp

@@ -230,8 +230,9 @@ TEST(TetElement, PolarRotationIsProperAndStretchSymmetric) {
     EXPECT_LT((p.rotation.transpose() * p.rotation - Mat3::Identity()).norm(), 1e-13);
     EXPECT_NEAR(p.rotation.determinant(), 1.0, 1e-13);
     EXPECT_LT((p.rotation * p.stretch - f).norm(), 1e-12 * f.norm());
-    EXPECT_EQ(p.signed_singular_values[2] < 0.0, f.determinant() < 0.0) << s.kind;
-    EXPECT_NEAR(p.signed_singular_values.prod(), f.determinant(), 1e-12);
+    // The inversion fix: det S carries det F's sign (an inverted element is a compression).
+    EXPECT_EQ(p.stretch.determinant() < 0.0, f.determinant() < 0.0) << s.kind;
+    EXPECT_NEAR(p.stretch.determinant(), f.determinant(), 1e-12);
   }
 }
 

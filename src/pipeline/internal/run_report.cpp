@@ -80,7 +80,9 @@ nlohmann::json mechanics_report(const MechanicsTotals& t) {
           {"pgs_iterations_max", t.pgs_iterations_max},
           {"steps_at_max_iterations", t.steps_at_max_iterations},
           {"infeasible_steps", t.infeasible_steps},
-          {"epa_contacts", t.epa_contacts}};
+          {"epa_contacts", t.epa_contacts},
+          {"body_cg_iterations_mean", t.body_cg_iterations_mean()},
+          {"body_factorizations", t.body_factorizations}};
 }
 
 nlohmann::json wall_seconds_report(const StageClock& clock, double total_s) {

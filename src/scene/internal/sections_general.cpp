@@ -98,7 +98,9 @@ void read_solver(TableReader& root, Scene& scene) {
   if (t.has("alarm_distance") && !scene.effects.collisions.any()) {
     t.warning("alarm_distance", "is set but effects.collisions is empty");
   }
-  t.choice("compliance", {"exact"});
+  if (auto mode = t.choice("compliance", {"exact", "warped"})) {
+    s.compliance = *mode == "exact" ? ComplianceMode::exact : ComplianceMode::warped;
+  }
   s.threads = integer_at_least(t, "threads", 0, 0);
   s.min_mass_ratio =
       positive_quantity(t, "min_mass_ratio", Dimension::dimensionless, 0.01, /*allow_zero=*/true);

@@ -1,0 +1,44 @@
+#include "mechanics/preconditioned_cg.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace filosim {
+
+PcgResult solve_pcg(const std::function<void(const VecX&, VecX&)>& multiply,
+                    const std::function<void(const VecX&, VecX&)>& precondition, const VecX& b,
+                    VecX& x, double tolerance, int max_iterations) {
+  PcgResult result;
+  x = VecX::Zero(b.size());
+  VecX r = b, z(b.size()), q(b.size());
+  precondition(r, z);
+  double rz = r.dot(z);
+  const double reference = std::sqrt(rz);
+  if (!(reference > 0.0)) {  // b = 0 (or P⁻¹ not positive on it): x = 0
+    result.converged = std::isfinite(rz) && rz == 0.0;
+    return result;
+  }
+  VecX p = z;
+  while (result.iterations < max_iterations) {
+    multiply(p, q);
+    const double pq = p.dot(q);
+    if (!(pq > 0.0) || !std::isfinite(pq)) break;
+    const double alpha = rz / pq;
+    x += alpha * p;
+    r -= alpha * q;
+    ++result.iterations;
+    precondition(r, z);
+    const double rz_next = r.dot(z);
+    if (!std::isfinite(rz_next)) break;
+    result.relative_residual = std::sqrt(std::max(rz_next, 0.0)) / reference;
+    if (result.relative_residual <= tolerance) {
+      result.converged = true;
+      break;
+    }
+    p = z + (rz_next / rz) * p;
+    rz = rz_next;
+  }
+  return result;
+}
+
+}  // namespace filosim

@@ -1,0 +1,51 @@
+#pragma once
+// The compliance of a tet body's free nodes under its rest system matrix
+// A₀ = α M + β K₀ (K₀ the stiffness at the rest shape), which the "warped" compliance mode
+// rotates node by node (tet_body.h; docs/architecture.md, "Response"; Saupin, Duriez & Cotin
+// 2008).
+//
+// A₀ is factorised once. The 3×3 blocks C_ij = E_iᵀ A₀⁻¹ E_j (E_i: the three columns of free
+// node i) between the nodes that constraint rows have touched are computed when a node is
+// first touched (one solve with A₀ per new node and axis, batched) and kept for the rest of the
+// run, because A₀ never changes. The compliance of rows H (written in the rest frame) is then
+// H C Hᵀ over the cached nodes: no substitution with a factor per row and step, which is what
+// the exact mode pays (m right-hand sides through L per body and step).
+//
+// Memory: 9 p² doubles for p cached nodes (p = 1000: 72 MB).
+#include <vector>
+
+#include "common/types.h"
+#include "mechanics/component.h"
+#include "mechanics/sparse_cholesky.h"
+
+namespace filosim {
+
+class RestCompliance {
+ public:
+  /// Analyses and factorises A₀ (upper triangle over the free DoFs, 3 per free node, SPD) and
+  /// clears the cache. Throws NumericalError if A₀ is not positive definite or not finite.
+  void factorize(const SparseUpper& rest_system);
+  bool ready() const { return factor_.status() == CholeskyStatus::ok; }
+  /// DoFs of A₀ (3 × free nodes).
+  Eigen::Index size() const { return factor_.size(); }
+
+  /// out = A₀⁻¹ rhs (size() × k). Same concurrency rule as SparseCholesky::solve.
+  void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const;
+
+  /// H A₀⁻¹ Hᵀ (k × k, symmetric) for rows H (k × size()) from the cached node blocks; the
+  /// nodes H touches that are not cached yet are added first, in the order they appear in H.
+  MatX quadratic_form(const SparseRowMatrix& rows);
+
+  /// How many free nodes have their blocks cached.
+  Eigen::Index cached_nodes() const { return static_cast<Eigen::Index>(node_.size()); }
+
+ private:
+  void add_nodes(const std::vector<Eigen::Index>& free_nodes);
+
+  SparseCholesky factor_;
+  std::vector<int> slot_;           ///< per free node: its slot in blocks_, −1 if not cached
+  std::vector<Eigen::Index> node_;  ///< per slot: the free node
+  MatX blocks_;                     ///< C by slots, 3 capacity square; the used part 3p × 3p
+};
+
+}  // namespace filosim

@@ -1,0 +1,195 @@
+// The warped compliance mode of a tet body (mechanics/tet_body.h, rest_compliance.h,
+// preconditioned_cg.h): the rest compliance cache against dense algebra, warped against exact
+// where they must agree (at rest, under a rigid rotation), the free motion against the exact
+// mode's, and the correction consistent with the compliance it reports.
+#include <gtest/gtest.h>
+
+#include "common/random.h"
+#include "mechanics/preconditioned_cg.h"
+#include "mechanics/rest_compliance.h"
+#include "mechanics/tet_body.h"
+#include "mechanics/tet_core.h"
+#include "tet_test_materials.h"
+#include "tet_test_meshes.h"
+
+namespace filosim {
+namespace {
+
+using test::kPaperMassRatio;
+using test::kPaperTimeStep;
+
+TetBodySettings settings(ComplianceMode mode, std::vector<Eigen::Index> core) {
+  TetBodySettings s{kPaperTimeStep, kPaperMassRatio, std::move(core)};
+  s.compliance = mode;
+  return s;
+}
+
+MatX dense_symmetric(const SparseUpper& upper) {
+  const MatX u = MatX(upper);
+  return u + u.transpose() - MatX(u.diagonal().asDiagonal());
+}
+
+// k random rows over `dofs` columns, each touching `nodes_per_row` random nodes (3 entries each).
+SparseRowMatrix random_rows(Eigen::Index k, Eigen::Index dofs, int nodes_per_row,
+                            RandomStream& random) {
+  std::vector<Eigen::Triplet<double>> t;
+  const Eigen::Index nodes = dofs / 3;
+  for (Eigen::Index r = 0; r < k; ++r) {
+    for (int j = 0; j < nodes_per_row; ++j) {
+      const auto node = std::min<Eigen::Index>(
+          nodes - 1, static_cast<Eigen::Index>(random.uniform(0, static_cast<double>(nodes))));
+      for (int d = 0; d < 3; ++d) {
+        t.emplace_back(static_cast<int>(r), static_cast<int>(3 * node + d), random.normal());
+      }
+    }
+  }
+  SparseRowMatrix h(k, dofs);
+  h.setFromTriplets(t.begin(), t.end());
+  return h;
+}
+
+double relative_difference(const MatX& a, const MatX& b) {
+  return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
+}
+
+TEST(RestCompliance, QuadraticFormEqualsDenseAlgebraAsTheCacheGrows) {
+  RandomStream random = RandomStream(8).child("rest_compliance");
+  const TetMesh mesh = test::ball_mesh(3, 3.0);
+  const TetBody body(mesh, test::paper_body_material(),
+                     settings(ComplianceMode::warped, select_core_nodes(mesh, 1.0)));
+  const SparseUpper& a0 = body.system_matrix();  // A₀: the warped constructor builds it
+  const MatX inverse = dense_symmetric(a0).inverse();
+  RestCompliance cache;
+  cache.factorize(a0);
+  // Three calls: the second touches some cached nodes and some new ones, the third only old.
+  const SparseRowMatrix first = random_rows(7, a0.rows(), 3, random);
+  const SparseRowMatrix second = random_rows(11, a0.rows(), 20, random);
+  for (const SparseRowMatrix* rows : {&first, &second, &first}) {
+    const MatX expected = MatX(*rows) * inverse * MatX(*rows).transpose();
+    const MatX w = cache.quadratic_form(*rows);
+    EXPECT_LT(relative_difference(w, expected), 1e-10);
+    EXPECT_EQ(w, w.transpose());  // exactly symmetric
+  }
+  const Eigen::Index cached = cache.cached_nodes();
+  EXPECT_GT(cached, 0);
+  cache.quadratic_form(first);
+  EXPECT_EQ(cache.cached_nodes(), cached);  // nothing new to cache
+}
+
+TEST(PreconditionedCg, SolvesAnSpdSystemToTheTolerance) {
+  RandomStream random = RandomStream(8).child("pcg");
+  const Eigen::Index n = 40;
+  MatX b(n, n);
+  for (Eigen::Index i = 0; i < b.size(); ++i) b.data()[i] = random.normal();
+  const MatX a = b * b.transpose() + n * MatX::Identity(n, n);
+  VecX rhs(n);
+  for (Eigen::Index i = 0; i < n; ++i) rhs[i] = random.normal();
+  const VecX diagonal = a.diagonal();
+  VecX x;
+  const PcgResult result = solve_pcg(
+      [&](const VecX& v, VecX& out) { out = a * v; },
+      [&](const VecX& r, VecX& out) { out = r.cwiseQuotient(diagonal); }, rhs, x, 1e-12, 200);
+  ASSERT_TRUE(result.converged);
+  EXPECT_LE(result.relative_residual, 1e-12);
+  EXPECT_LT((x - a.ldlt().solve(rhs)).norm(), 1e-9 * x.norm());
+  // An exact preconditioner converges in one iteration; b = 0 gives x = 0 at once.
+  const MatX inverse = a.inverse();
+  EXPECT_EQ(solve_pcg([&](const VecX& v, VecX& out) { out = a * v; },
+                      [&](const VecX& r, VecX& out) { out = inverse * r; }, rhs, x, 1e-10, 5)
+                .iterations,
+            1);
+  const PcgResult zero =
+      solve_pcg([&](const VecX& v, VecX& out) { out = a * v; },
+                [&](const VecX& r, VecX& out) { out = r; }, VecX::Zero(n), x, 1e-10, 5);
+  EXPECT_TRUE(zero.converged);
+  EXPECT_EQ(x, VecX::Zero(n));
+}
+
+// A body in both modes, stepped once from the same state.
+struct BodyPair {
+  TetBody exact, warped;
+  BodyPair(const TetMesh& mesh, const std::vector<Eigen::Index>& core)
+      : exact(mesh, test::paper_body_material(), settings(ComplianceMode::exact, core)),
+        warped(mesh, test::paper_body_material(), settings(ComplianceMode::warped, core)) {}
+  void set(const Mat3X& x, const Mat3X& v, const Mat3X& core_targets) {
+    for (TetBody* b : {&exact, &warped}) {
+      b->set_positions(x);
+      b->set_velocities(v);
+      b->set_core_target_positions(core_targets);
+    }
+  }
+  void step() {
+    ASSERT_EQ(exact.free_motion(kPaperTimeStep), StepStatus::ok);
+    ASSERT_EQ(warped.free_motion(kPaperTimeStep), StepStatus::ok);
+  }
+};
+
+Mat3X core_positions(const TetBody& body, const Mat3X& x) {
+  Mat3X c(3, static_cast<Eigen::Index>(body.core_nodes().size()));
+  for (std::size_t k = 0; k < body.core_nodes().size(); ++k) {
+    c.col(static_cast<Eigen::Index>(k)) = x.col(body.core_nodes()[k]);
+  }
+  return c;
+}
+
+TEST(TetWarped, CompliancesAgreeAtRestAndUnderARigidRotation) {
+  RandomStream random = RandomStream(8).child("warped_rotation");
+  const TetMesh mesh = test::ball_mesh(3, 3.0);
+  BodyPair pair(mesh, select_core_nodes(mesh, 1.0));
+  const SparseRowMatrix rows = random_rows(9, pair.exact.dof_count(), 4, random);
+  for (const double angle : {0.0, 0.7, 3.0}) {
+    const Mat3 q = Eigen::AngleAxisd(angle, Vec3(1, 2, -1).normalized()).toRotationMatrix();
+    const Mat3X x = q * mesh.rest_positions;  // no strain: A = Q A₀ Qᵀ exactly
+    pair.set(x, Mat3X::Zero(3, mesh.node_count()), core_positions(pair.exact, x));
+    pair.step();
+    EXPECT_LT(relative_difference(pair.warped.compliance(rows), pair.exact.compliance(rows)), 1e-9)
+        << angle;
+    EXPECT_LT((pair.warped.positions() - pair.exact.positions()).cwiseAbs().maxCoeff(), 1e-12);
+  }
+}
+
+TEST(TetWarped, FreeMotionIsTheExactStepAndTheCorrectionMatchesItsCompliance) {
+  RandomStream random = RandomStream(8).child("warped_free_motion");
+  const TetMesh mesh = test::ball_mesh(3, 3.0);
+  BodyPair pair(mesh, select_core_nodes(mesh, 1.0));
+  // A strained, moving state: twisted about z by up to ±0.3 rad (every element rotated
+  // differently), roughened, with random velocities.
+  Mat3X x = mesh.rest_positions, v(3, mesh.node_count());
+  for (Eigen::Index i = 0; i < mesh.node_count(); ++i) {
+    const Vec3 p = mesh.rest_positions.col(i);
+    x.col(i) = Eigen::AngleAxisd(0.1 * p.z(), Vec3::UnitZ()) * p;
+    for (int d = 0; d < 3; ++d) {
+      x(d, i) += 0.02 * random.uniform(-1, 1);
+      v(d, i) = random.normal();
+    }
+  }
+  pair.set(x, v, core_positions(pair.exact, mesh.rest_positions));
+  pair.step();
+  const double motion = (pair.exact.positions() - x).cwiseAbs().maxCoeff();
+  EXPECT_LT((pair.warped.positions() - pair.exact.positions()).cwiseAbs().maxCoeff(),
+            1e-7 * motion);
+  EXPECT_GT(pair.warped.last_free_motion_iterations(), 0);
+  EXPECT_EQ(pair.warped.factorizations(), 0);
+  EXPECT_EQ(pair.exact.factorizations(), 1);
+
+  // The impulse moves the rows' values by exactly W λ / h (the layer scales W by h): the
+  // constraints are met for the correction that is applied, not for a nearby one.
+  const SparseRowMatrix rows = random_rows(6, pair.warped.dof_count(), 3, random);
+  VecX lambda(rows.rows());
+  for (Eigen::Index r = 0; r < lambda.size(); ++r) lambda[r] = random.normal();
+  const MatX w = pair.warped.compliance(rows);
+  const Mat3X before = pair.warped.velocities();
+  pair.warped.apply_impulse(rows.transpose() * lambda);
+  VecX dv(pair.warped.dof_count());
+  for (Eigen::Index i = 0; i < mesh.node_count(); ++i) {
+    const Eigen::Index d = pair.warped.dof_index(i);
+    if (d >= 0) dv.segment<3>(d) = pair.warped.velocities().col(i) - before.col(i);
+  }
+  EXPECT_LT((rows * dv - w * lambda).cwiseAbs().maxCoeff(),
+            1e-9 * (w * lambda).cwiseAbs().maxCoeff());
+  // ... and that compliance is close to the exact one for this moderate strain.
+  EXPECT_LT(relative_difference(w, pair.exact.compliance(rows)), 0.1);
+}
+
+}  // namespace
+}  // namespace filosim
