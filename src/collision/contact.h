@@ -1,5 +1,5 @@
 #pragma once
-// One contact record = one constraint row (ARCHITECTURE.md, "Contacts" and "Collision").
+// One contact record = one constraint row (docs/architecture.md, "Contacts" and "Collision").
 //
 // Conventions, for every pair kind:
 // - Side a and side b: a has the smaller component id, except that an obstacle is always b. For
@@ -46,7 +46,7 @@
 
 namespace filosim {
 
-/// The pair classes of effects.collisions (SCENE_FORMAT.md, [effects]).
+/// The pair classes of effects.collisions (docs/scene-format.md, [effects]).
 enum class PairClass : std::uint8_t {
   body_body,              ///< bodies of two different cells
   body_filopodium,        ///< a body and a filopodium of another cell

@@ -1,7 +1,7 @@
 #pragma once
 // Proximity detection between capsule chains (filopodia), tet-body surfaces and static
-// obstacles, on Bullet in double precision (ARCHITECTURE.md, "Collision"). Each step the caller
-// hands in the free positions, and detect() returns one Contact (contact.h, which states the
+// obstacles, on Bullet in double precision (docs/architecture.md, "Collision"). Each step the
+// caller hands in the free positions, and detect() returns one Contact (contact.h, which states the
 // sign and normal conventions) per pair of primitives whose surfaces are closer than the alarm
 // distance, for exactly the pair classes switched on.
 //

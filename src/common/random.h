@@ -1,8 +1,8 @@
 #pragma once
 // Seeded, counter-based random streams (Random123 Philox4x64-10).
 //
-// Nothing in filosim is random without a seed (SCENE_FORMAT.md): every random choice draws from
-// a named substream of the scene's master seed, e.g.
+// Nothing in filosim is random without a seed (docs/scene-format.md): every random choice draws
+// from a named substream of the scene's master seed, e.g.
 //   RandomStream(seed).child("cell", 3).child("filopodium", 2)
 // so adding a cell changes no other cell's numbers. Streams are counter based: `at(i)` gives the
 // i-th member of a family (a voxel, a particle) without advancing anything, so parallel loops

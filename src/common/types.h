@@ -1,6 +1,6 @@
 #pragma once
 // Eigen aliases used across filosim. Units inside the program: µm, s, pN, Pa (= pN/µm²), mg
-// (ARCHITECTURE.md, "Mechanics"); names of quantities that cross into I/O carry their unit.
+// (docs/architecture.md, "Mechanics"); names of quantities that cross into I/O carry their unit.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 

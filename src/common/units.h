@@ -1,5 +1,5 @@
 #pragma once
-// Physical units of the scene format (SCENE_FORMAT.md, "Quantities carry units").
+// Physical units of the scene format (docs/scene-format.md, "Quantities carry units").
 //
 // Every dimensional value is converted once, when a scene is loaded, to the internal system
 // µm, s, pN, Pa (= pN/µm²), mg; no other code converts units. 1 pN = 1 mg·µm/s², so the

@@ -1,5 +1,5 @@
 #pragma once
-// The implicit description of a generated cell body (SCENE_FORMAT.md, body.shape "sphere" or
+// The implicit description of a generated cell body (docs/scene-format.md, body.shape "sphere" or
 // "ellipsoid"): a solid that is star-shaped about its centre, whose radius along each direction
 // is the (rotated) ellipsoid's plus a smooth radial perturbation of seeded gradient noise.
 #include "common/gradient_noise.h"

@@ -17,7 +17,7 @@ SourceLocation cell_location(const CellSpec& cell);
 std::string cell_title(const CellSpec& cell);
 
 /// The mesh, surface, rest volume and centroid and quality of the cell's body, whose rest
-/// centroid is body.center (SCENE_FORMAT.md: "initial centroid"), whatever the shape.
+/// centroid is body.center (docs/scene-format.md: "initial centroid"), whatever the shape.
 /// Generated shapes are meshed at body.mesh_size (generated_body_mesh) and moved by the small
 /// offset (≲ the roughness amplitude / 10) between the rough shape's centroid and its centre;
 /// imported meshes (body.file) are rotated by body.orientation about their centroid, then

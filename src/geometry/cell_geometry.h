@@ -26,7 +26,7 @@ struct CellGeometry {
 };
 
 /// The rest geometry of a scene: cell bodies in label order, filopodia in label order
-/// (OUTPUTS.md: cells in file order, within a cell generated then explicit ones).
+/// (docs/outputs.md: cells in file order, within a cell generated then explicit ones).
 struct Geometry {
   std::vector<CellGeometry> cells;
   std::vector<FilopodiumGeometry> filopodia;

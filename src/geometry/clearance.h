@@ -2,7 +2,7 @@
 // Surface-to-surface gaps between bodies and filopodia at rest, for the collision-free start:
 // a body is its boundary triangles, a filopodium a chain of capsules (swept spheres of its
 // radius about the centreline segments). A gap is a surface-to-surface distance, negative for
-// interpenetration (ARCHITECTURE.md, Contacts), computed with the exact closest points.
+// interpenetration (docs/architecture.md, Contacts), computed with the exact closest points.
 #include <limits>
 
 #include "common/types.h"

@@ -1,6 +1,6 @@
 #pragma once
 // The bodies and filopodia placed so far, and what a new one would come too close to: the
-// collision-free start (SCENE_FORMAT.md). Gaps of at least contact_distance are kept between
+// collision-free start (docs/scene-format.md). Gaps of at least contact_distance are kept between
 // bodies of different cells, between a filopodium and every body (its own beyond its root
 // segment), between filopodia, and within a filopodium between capsules that are far apart
 // along it.

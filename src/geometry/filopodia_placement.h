@@ -1,5 +1,5 @@
 #pragma once
-// The filopodia of one cell at rest (SCENE_FORMAT.md, [cell.filopodia] and
+// The filopodia of one cell at rest (docs/scene-format.md, [cell.filopodia] and
 // [[cell.filopodium]]), placed without collisions against what is already in the scene.
 #include <vector>
 
@@ -14,7 +14,7 @@ namespace filosim {
 constexpr int kFilopodiumTries = 500;
 
 /// The cell's filopodia, labelled from `first_label`: generated ones first, then explicit ones
-/// (OUTPUTS.md). Explicit ones are placed first, as their roots are fixed, and generated roots
+/// (docs/outputs.md). Explicit ones are placed first, as their roots are fixed, and generated roots
 /// keep min_spacing from them too. Each is checked against `world` (which holds the cell's own
 /// body and everything of earlier cells) and added to it. Random numbers: filopodium i of the
 /// cell draws its length, radius, bend, torsion and tip force once from

@@ -16,7 +16,7 @@ struct TetEmbedding {
 };
 
 struct FilopodiumGeometry {
-  int label = 0;          ///< 1…F over the scene (OUTPUTS.md)
+  int label = 0;          ///< 1…F over the scene (docs/outputs.md)
   int cell = 0;           ///< label of the owning cell
   int index_in_cell = 0;  ///< 0-based, generated first, then explicit
   std::string material;

@@ -1,5 +1,5 @@
 #pragma once
-// The state snapshot every stage after the mechanics reads (ARCHITECTURE.md, data flow).
+// The state snapshot every stage after the mechanics reads (docs/architecture.md, data flow).
 #include <vector>
 
 #include "common/types.h"

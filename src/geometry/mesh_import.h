@@ -1,5 +1,5 @@
 #pragma once
-// Tetrahedral meshes from files (SCENE_FORMAT.md, body.shape = "mesh"): Gmsh .msh (format 4.1,
+// Tetrahedral meshes from files (docs/scene-format.md, body.shape = "mesh"): Gmsh .msh (format 4.1,
 // ASCII) and VTK .vtu (ASCII, inline base64 binary, appended raw or base64; uncompressed).
 #include <filesystem>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // Every output file is written under a temporary name in its final folder and renamed when
-// complete (OUTPUTS.md), so an interrupted run never leaves a truncated file under its final
+// complete (docs/outputs.md), so an interrupted run never leaves a truncated file under its final
 // name.
 #include <filesystem>
 #include <functional>

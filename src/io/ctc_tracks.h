@@ -1,5 +1,5 @@
 #pragma once
-// Track labels in the Cell Tracking Challenge convention (OUTPUTS.md, ground truth).
+// Track labels in the Cell Tracking Challenge convention (docs/outputs.md, ground truth).
 //
 // A cell's track covers the frames in which its mask has voxels. A cell that leaves the imaged
 // volume and comes back continues under a new label whose parent is its previous label, so that

@@ -1,5 +1,5 @@
 #pragma once
-// Preview pictures of 3D stacks (OUTPUTS.md, previews): projections and slices of images and
+// Preview pictures of 3D stacks (docs/outputs.md, previews): projections and slices of images and
 // label masks, contrast stretched or coloured, with anisotropic voxels resampled to square
 // pixels and a scale bar. Volumes are x fastest, then y, then z.
 #include <cstdint>

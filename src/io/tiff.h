@@ -1,5 +1,5 @@
 #pragma once
-// 3D TIFF stacks (OUTPUTS.md, "Images"): pages = z slices (axis order Z, Y, X), one strip per
+// 3D TIFF stacks (docs/outputs.md, "Images"): pages = z slices (axis order Z, Y, X), one strip per
 // page, uncompressed, classic TIFF (not BigTIFF), with ImageJ hyperstack metadata in the first
 // page's ImageDescription (ImageJ=, images=, slices=, unit=um, spacing= z voxel size,
 // finterval= when given) and XResolution / YResolution = 1 / voxel size with ResolutionUnit

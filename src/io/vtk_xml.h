@@ -1,5 +1,5 @@
 #pragma once
-// VTK XML writers (OUTPUTS.md, "Meshes"): unstructured grids of tetrahedra (.vtu), polylines
+// VTK XML writers (docs/outputs.md, "Meshes"): unstructured grids of tetrahedra (.vtu), polylines
 // (.vtp) and the time collection that indexes them (.pvd), readable by ParaView and meshio.
 // Arrays are plain Eigen data: io does not depend on the geometry. Every file is written
 // atomically (io/atomic_file.h).

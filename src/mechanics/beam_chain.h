@@ -1,6 +1,6 @@
 #pragma once
 // A filopodium as a chain of corotational Timoshenko beam elements (paper Sect. 2.2; design in
-// ARCHITECTURE.md, "Beam chains"), behind the constraint layer's Component interface.
+// docs/architecture.md, "Beam chains"), behind the constraint layer's Component interface.
 //
 // State per node: position x [µm], rotation q (unit quaternion, node axes → world), velocity
 // v = (linear [µm/s], angular ω [rad/s] in world axes); generalised DoF order node by node,

@@ -1,6 +1,6 @@
 #pragma once
 // Lumped mass and rotational inertia of a beam chain's nodes, with the numerical mass floor
-// (ARCHITECTURE.md, "Scale warning"; SCENE_FORMAT.md, solver.min_mass_ratio).
+// (docs/architecture.md, "Scale warning"; docs/scene-format.md, solver.min_mass_ratio).
 //
 // Physical: each element of rest length L gives half its mass ρAL to each end node, and the
 // inertia of that half (a solid cylinder of radius r and length L/2 turning about the node:

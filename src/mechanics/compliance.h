@@ -1,6 +1,6 @@
 #pragma once
-// The compliance of the constraint rows, W = h Σ_c H_c A_c⁻¹ H_cᵀ (paper eq. 4; ARCHITECTURE.md,
-// "Response"), and the correction that an impulse λ causes.
+// The compliance of the constraint rows, W = h Σ_c H_c A_c⁻¹ H_cᵀ (paper eq. 4;
+// docs/architecture.md, "Response"), and the correction that an impulse λ causes.
 //
 // For every component c that some row touches: H_c (m_c × n_c, sparse, the rows touching c in
 // ascending order) and its block W_c = h H_c A_c⁻¹ H_cᵀ from c's own factorisation

@@ -1,6 +1,6 @@
 #pragma once
 // A mechanical component (a cell body or a filopodium) as the constraint layer sees it
-// (ARCHITECTURE.md, "Mechanics"; paper Sect. 2.3, eq. 3–4).
+// (docs/architecture.md, "Mechanics"; paper Sect. 2.3, eq. 3–4).
 //
 // One step of linearised implicit Euler, with K = −∂f_el/∂x the SPD tangent stiffness and
 // D = r_M M + r_K K the Rayleigh damping:

@@ -1,5 +1,5 @@
 #pragma once
-// One constraint row of the step's LCP (ARCHITECTURE.md, "Roots", "Contacts", "Response";
+// One constraint row of the step's LCP (docs/architecture.md, "Roots", "Contacts", "Response";
 // paper Sect. 2.3, eq. 4).
 //
 // A row is a scalar function of the components' velocities. Written in the generalised
@@ -83,7 +83,7 @@ std::vector<std::string> structural_problems(std::span<const ConstraintRow> rows
 std::vector<int> components_of(std::span<const ConstraintRow> rows,
                                std::span<const Eigen::Index> row_indices);
 
-/// The stopping measure of one row [µm] (ARCHITECTURE.md, "Response"): for a contact
+/// The stopping measure of one row [µm] (docs/architecture.md, "Response"): for a contact
 /// max(−δ, 0) and, where λ > 0, |δ|; for an equality |δ|; times the residual scale. NaN when
 /// δ or λ is not finite, so that no comparison can pass it.
 inline double row_residual(ConstraintKind kind, double violation, double impulse,

@@ -1,6 +1,6 @@
 #pragma once
-// Warm starting (SCENE_FORMAT.md, solver.warm_start; ARCHITECTURE.md, "Response"): the impulses
-// of the last step, by row key, give the next step's PGS its starting λ for the rows that
+// Warm starting (docs/scene-format.md, solver.warm_start; docs/architecture.md, "Response"): the
+// impulses of the last step, by row key, give the next step's PGS its starting λ for the rows that
 // persist (same primitive pair, same root row). Rows are matched by ConstraintKey only; a key
 // should be unique within one step (if not, the last row with it is remembered).
 #include <span>

@@ -1,5 +1,5 @@
 #pragma once
-// Proof that a step's LCP (lcp_problem.h) cannot be solved (ARCHITECTURE.md, "Response": cores
+// Proof that a step's LCP (lcp_problem.h) cannot be solved (docs/architecture.md, "Response": cores
 // driven into each other, a filopodium trapped).
 //
 // Take any direction d with d ≥ 0 on the contact rows and write r = W d. For every λ,

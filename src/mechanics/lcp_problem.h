@@ -1,5 +1,5 @@
 #pragma once
-// The mixed linear complementarity problem of one step (paper eq. 4; ARCHITECTURE.md,
+// The mixed linear complementarity problem of one step (paper eq. 4; docs/architecture.md,
 // "Response"):
 //
 //     δ = q + W λ,   equality rows: δ = 0 (λ free),   contact rows: δ ≥ 0 ⊥ λ ≥ 0,

@@ -1,13 +1,13 @@
 #pragma once
 // Projected Gauss–Seidel on the step's mixed LCP (lcp_problem.h; paper Sect. 2.3 after eq. 4;
-// ARCHITECTURE.md, "Response").
+// docs/architecture.md, "Response").
 //
 // One sweep visits the rows in order; the rows of an equality block (the 3 or 6 rows of a root)
 // are one unit, updated together by the pseudo-inverse of their diagonal block of W, a contact
 // row is updated alone and projected to λ ≥ 0. δ = q + Wλ is kept current column by column
 // and recomputed exactly every check_interval sweeps and before convergence is declared.
 //
-// Scale: W's diagonal spans many orders at cell scale (ARCHITECTURE.md, "Scale warning").
+// Scale: W's diagonal spans many orders at cell scale (docs/architecture.md, "Scale warning").
 // Gauss–Seidel iterates are invariant under a diagonal rescaling of the rows (λ_i ← λ_i/s_i,
 // W ← S W S), so the sweep itself is unaffected; what is not invariant is every threshold, and
 // those are scale-free: the rank of a block's pseudo-inverse is cut in the scaled space where

@@ -4,7 +4,7 @@
 //
 // Gauss–Seidel finds the active set quickly but converges on it at a rate set by the
 // conditioning of W, which at cell scale can be hopeless (a pinned filopodium's hinge mode next
-// to its bending modes: ARCHITECTURE.md, "Scale warning"). Once the sweeps have settled which
+// to its bending modes: docs/architecture.md, "Scale warning"). Once the sweeps have settled which
 // rows are active (equalities, and contacts with λ > 0), this step solves those rows as
 // equations, W_AA λ_A = −q_A with the others fixed, by conjugate gradients preconditioned with
 // diag(W) (conjugate gradients resolves a few soft modes in a few iterations, whatever their

@@ -2,7 +2,7 @@
 // Sparse Cholesky factorisation of a symmetric positive definite matrix through CHOLMOD
 // (supernodal, BLAS = single-threaded OpenBLAS, see sparse_cholesky_blas.h). The pattern is
 // analysed once (fill-reducing ordering, supernodes); each step only refactorises the values
-// (ARCHITECTURE.md, "Speed by design"). The paper used Pardiso for the same job (Sect. 2.3).
+// (docs/architecture.md, "Speed by design"). The paper used Pardiso for the same job (Sect. 2.3).
 #include <Eigen/SparseCore>
 #include <memory>
 #include <string>

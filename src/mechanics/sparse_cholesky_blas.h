@@ -2,7 +2,7 @@
 // The threading of what runs under CHOLMOD. Its BLAS must be OpenBLAS (ext::openblas links it
 // first; Debian's generic libblas.so.3 may be the reference BLAS, several times slower) and it
 // must run single-threaded: filosim parallelises over components and elements itself, and
-// results must not depend on the thread count (ARCHITECTURE.md, "Speed by design"). Debian's
+// results must not depend on the thread count (docs/architecture.md, "Speed by design"). Debian's
 // CHOLMOD also opens OpenMP regions of 4 threads (a compile-time num_threads clause) inside the
 // supernodal factorisation, one team per calling thread: measured here, they cost 2–2.5× the
 // CPU time of a serial factorisation, and under our TBB workers they would oversubscribe.

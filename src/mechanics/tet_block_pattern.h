@@ -2,7 +2,7 @@
 // The fixed 3×3-block sparsity of a tetrahedral mesh's stiffness matrix (one block per pair of
 // nodes sharing a tetrahedron, both (i, j) and (j, i) stored) and its deterministic parallel
 // assembly: every block sums its element contributions in increasing tetrahedron order, so the
-// bits do not depend on the thread count (ARCHITECTURE.md, "Speed by design").
+// bits do not depend on the thread count (docs/architecture.md, "Speed by design").
 #include <Eigen/SparseCore>
 #include <vector>
 

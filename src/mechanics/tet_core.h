@@ -1,7 +1,7 @@
 #pragma once
-// The kinematic core of a cell body (SCENE_FORMAT.md, trajectory.core_radius): the nodes near
+// The kinematic core of a cell body (docs/scene-format.md, trajectory.core_radius): the nodes near
 // the rest centroid, which are driven rigidly along the trajectory and eliminated from the
-// body's system, so that no rigid mode is left in it (ARCHITECTURE.md, "Drivers").
+// body's system, so that no rigid mode is left in it (docs/architecture.md, "Drivers").
 #include <vector>
 
 #include "common/types.h"

@@ -1,6 +1,6 @@
 #pragma once
 // The corotational linear P1 tetrahedron as pure functions of its four nodes (paper Sect. 2.2;
-// Müller & Gross 2004; ARCHITECTURE.md "Tet bodies"). Local DoFs are the 12 node coordinates,
+// Müller & Gross 2004; docs/architecture.md "Tet bodies"). Local DoFs are the 12 node coordinates,
 // node-major (x0, y0, z0, x1, ...), i.e. the column-major storage of a 3×4 matrix.
 //
 // With R = polar(F) (tet_rotation.h) and the corotated displacement u = Rᵀx − X:

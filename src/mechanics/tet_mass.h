@@ -1,6 +1,6 @@
 #pragma once
-// Lumped nodal masses of a tet body and the numerical mass floor (SCENE_FORMAT.md,
-// solver.min_mass_ratio; ARCHITECTURE.md, "Scale warning").
+// Lumped nodal masses of a tet body and the numerical mass floor (docs/scene-format.md,
+// solver.min_mass_ratio; docs/architecture.md, "Scale warning").
 #include <vector>
 
 #include "common/types.h"

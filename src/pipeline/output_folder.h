@@ -1,5 +1,5 @@
 #pragma once
-// The output folder of a run (OUTPUTS.md).
+// The output folder of a run (docs/outputs.md).
 #include <filesystem>
 
 namespace filosim {

@@ -1,6 +1,6 @@
 #pragma once
 // Running a scene: the stages its [effects] and [output] call for (stage_plan.h), frame by
-// frame, into the output folder (OUTPUTS.md).
+// frame, into the output folder (docs/outputs.md).
 #include <filesystem>
 #include <optional>
 

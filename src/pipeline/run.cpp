@@ -1,4 +1,4 @@
-// run_pipeline: the stages of a scene, frame by frame (ARCHITECTURE.md, data flow).
+// run_pipeline: the stages of a scene, frame by frame (docs/architecture.md, data flow).
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/info.h>
 

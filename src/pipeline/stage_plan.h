@@ -1,5 +1,5 @@
 #pragma once
-// Which stages a run builds (ARCHITECTURE.md, data flow): exactly those that the scene's
+// Which stages a run builds (docs/architecture.md, data flow): exactly those that the scene's
 // [effects] and [output] call for, in pipeline order. A stage that is not in the plan is never
 // constructed; run.json's "stages" lists exactly the planned ones.
 #include <string>
@@ -9,7 +9,7 @@
 
 namespace filosim {
 
-/// Stage names (OUTPUTS.md, run.json): geometry, mechanics.dynamics, mechanics.detection,
+/// Stage names (docs/outputs.md, run.json): geometry, mechanics.dynamics, mechanics.detection,
 /// mechanics.response, texture, phantom, optics.blur, optics.illumination, optics.camera,
 /// output.images, output.labels, output.meshes, output.phantom, output.contacts,
 /// output.previews.

@@ -1,4 +1,4 @@
-# ARCHITECTURE.md, "Rendering": the particle texture and its phantom; the virtual microscope
+# docs/architecture.md, "Rendering": the particle texture and its phantom; the virtual microscope
 # (volumes, PSF models, FFT convolution, illumination, integration over output voxels, camera,
 # SNR, the per-frame driver); the ground-truth masks.
 filosim_add_module(render

@@ -1,5 +1,5 @@
 #pragma once
-// The camera model of SCENE_FORMAT.md ([microscope], camera.*), per output voxel, with s the
+// The camera model of docs/scene-format.md ([microscope], camera.*), per output voxel, with s the
 // blurred, illuminated phantom integrated over the voxel (particles), each term present only
 // when its effect is on:
 //   photons   = photons_per_particle · s + background                    ("background")

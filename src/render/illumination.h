@@ -1,5 +1,5 @@
 #pragma once
-// Uneven illumination (SCENE_FORMAT.md, [microscope] illumination.*): a z-invariant xy
+// Uneven illumination (docs/scene-format.md, [microscope] illumination.*): a z-invariant xy
 // paraboloid, 1 at the centre of the frame and 1 − falloff at its corners,
 //   I(x, y) = 1 − falloff · ((x − x_c)² + (y − y_c)²) / ((w / 2)² + (h / 2)²),
 // w × h being the frame's extent in µm and (x_c, y_c) its centre; evaluated at voxel centres.

@@ -1,5 +1,5 @@
 #pragma once
-// Ground-truth masks of a frame on the output grid (OUTPUTS.md, ground truth): a voxel belongs
+// Ground-truth masks of a frame on the output grid (docs/outputs.md, ground truth): a voxel belongs
 // to the component that contains its centre.
 //
 // Cell mask: the cell whose body (any tetrahedron of its current mesh) or filopodia (capsules of

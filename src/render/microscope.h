@@ -64,7 +64,7 @@ class Microscope {
   const Volume* psf() const { return psf_ ? &*psf_ : nullptr; }
   const FftConvolver* convolver() const { return convolver_.get(); }
   const Vec3i& phantom_dims() const { return phantom_dims_; }
-  /// Stage names as in OUTPUTS.md ("optics.blur", "optics.illumination", "optics.camera", and
+  /// Stage names as in docs/outputs.md ("optics.blur", "optics.illumination", "optics.camera", and
   /// "optics.camera.integration" below the camera), only for the stages that were built.
   std::vector<std::pair<std::string, StageTiming>> stage_timings() const;
 

@@ -1,7 +1,7 @@
 #pragma once
 // Fluorescent particles as structure-of-arrays, each stored by its embedding in the rest
 // geometry, so that every frame's positions follow deformation, bending and twist exactly
-// (paper Sect. 2.4, ARCHITECTURE.md "Rendering").
+// (paper Sect. 2.4, docs/architecture.md "Rendering").
 #include <cstddef>
 #include <cstdint>
 #include <vector>

@@ -40,7 +40,7 @@ VoxelGridGeometry phantom_grid_geometry(const SceneInfo& info, const MicroscopeS
   Vec3i size = microscope.size;
   for (int a = 0; a < 3; ++a) {
     if (size[a] > 0) continue;
-    // SCENE_FORMAT.md: size defaults to domain / voxel_size (the loader resolves it; scenes
+    // docs/scene-format.md: size defaults to domain / voxel_size (the loader resolves it; scenes
     // built in code may leave it 0).
     const double extent = info.domain_max_um[a] - info.domain_min_um[a];
     size[a] = static_cast<int>(std::ceil(extent / microscope.voxel_size_um[a] - 1e-9));

@@ -13,7 +13,7 @@
 namespace filosim {
 
 /// Where the voxels of a regular grid lie: voxel (i, j, k) covers the world box
-/// origin + [i, j, k] · voxel_size to origin + [i+1, j+1, k+1] · voxel_size (OUTPUTS.md).
+/// origin + [i, j, k] · voxel_size to origin + [i+1, j+1, k+1] · voxel_size (docs/outputs.md).
 struct VoxelGridGeometry {
   Vec3 origin_um = Vec3::Zero();      ///< lower corner of voxel (0, 0, 0) [µm]
   Vec3 voxel_size_um = Vec3::Ones();  ///< edge lengths [µm], > 0

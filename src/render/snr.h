@@ -1,6 +1,6 @@
 #pragma once
 // Signal-to-noise ratio of a frame as the Cell Tracking Challenge defines it (Maška et al.;
-// OUTPUTS.md run.json snr_frame0): |mean(foreground) − mean(background)| / std(background),
+// docs/outputs.md run.json snr_frame0): |mean(foreground) − mean(background)| / std(background),
 // foreground = voxels whose mask label is > 0, std the population standard deviation.
 #include <optional>
 

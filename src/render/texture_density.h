@@ -1,5 +1,5 @@
 #pragma once
-// The particle density requested inside one cell at rest (paper Sect. 2.4; SCENE_FORMAT.md
+// The particle density requested inside one cell at rest (paper Sect. 2.4; docs/scene-format.md
 // [texture]): fractal Perlin noise n ∈ [−1, 1] seeded per cell modulates a mean density,
 //   ρ(x) = particles_per_um3 · (1 + contrast · n(x)) / (1 + contrast · ⟨n⟩),
 // ⟨n⟩ being the noise's mean over the body. Dividing by 1 + contrast·⟨n⟩ makes the mean

@@ -4,7 +4,7 @@
 //
 // Values are stored x fastest, then y, then z (the TIFF page order: pages are z slices).
 // Voxel (i, j, k) covers the world box origin + [i, j, k] · voxel_size to
-// origin + [i+1, j+1, k+1] · voxel_size (OUTPUTS.md, "Images").
+// origin + [i+1, j+1, k+1] · voxel_size (docs/outputs.md, "Images").
 #include <cassert>
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Loading a scene file (SCENE_FORMAT.md, version 1): every key, type, default, unit and
+// Loading a scene file (docs/scene-format.md, version 1): every key, type, default, unit and
 // dimension is checked, all problems are collected, and the scene comes back in internal units.
 #include <filesystem>
 #include <set>

@@ -1,5 +1,5 @@
 #pragma once
-// The scene as plain data (SCENE_FORMAT.md, version 1), after defaults and unit conversion.
+// The scene as plain data (docs/scene-format.md, version 1), after defaults and unit conversion.
 //
 // Every quantity is in the internal units µm, s, pN, Pa (= pN/µm²), mg, rad; densities in
 // mg/µm³. Ranges [min, max] are drawn per item by the geometry from seeded streams. Labels (cell,
@@ -43,7 +43,7 @@ struct SceneInfo {
   bool operator==(const SceneInfo&) const = default;
 };
 
-/// Pair classes of effects.collisions (SCENE_FORMAT.md, [effects]).
+/// Pair classes of effects.collisions (docs/scene-format.md, [effects]).
 struct CollisionClasses {
   bool body_body = false;
   bool body_filopodium = false;

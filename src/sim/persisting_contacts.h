@@ -1,5 +1,5 @@
 #pragma once
-// Contacts that persist through the free motion (ARCHITECTURE.md, "Contacts").
+// Contacts that persist through the free motion (docs/architecture.md, "Contacts").
 //
 // Detection runs on the free positions, and it reports a pair only while its surfaces are within
 // alarm_distance (collision/contact.h): a point pushed further into the other body than that is

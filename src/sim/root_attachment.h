@@ -1,5 +1,5 @@
 #pragma once
-// A filopodium's root on its cell body (ARCHITECTURE.md, "Roots"; paper Sect. 2.3): the first
+// A filopodium's root on its cell body (docs/architecture.md, "Roots"; paper Sect. 2.3): the first
 // beam node follows the barycentric point of its embedding tetrahedron (3 equality rows, the
 // paper's constraint), and for a clamped root its frame follows the body's local rotation there
 // (3 more rows), so the filopodium is clamped rather than a pendulum.

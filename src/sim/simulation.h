@@ -1,5 +1,5 @@
 #pragma once
-// The stepper (paper Sect. 2.3; ARCHITECTURE.md, data flow "mechanics"): each step
+// The stepper (paper Sect. 2.3; docs/architecture.md, data flow "mechanics"): each step
 //   drivers   every core moves to its trajectory's position at the end of the step, every tip
 //             force takes its schedule's value;
 //   dynamics  free motion of every component alone (in parallel);

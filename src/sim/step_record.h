@@ -1,5 +1,5 @@
 #pragma once
-// What one mechanical step did (OUTPUTS.md, steps.csv) and the run's totals (run.json
+// What one mechanical step did (docs/outputs.md, steps.csv) and the run's totals (run.json
 // "mechanics").
 #include <string>
 #include <vector>

@@ -1,8 +1,8 @@
 #pragma once
-// The force on a filopodium's tip over a run (SCENE_FORMAT.md, tip_force): a world-fixed vector
-// of the drawn amplitude whose direction is "lateral" (perpendicular to the rest tip tangent,
-// random azimuth), "tangent" (the rest tip tangent, pointing out of the filopodium), "random"
-// or a given vector. With a period, a new direction is drawn after that many frames (the
+// The force on a filopodium's tip over a run (docs/scene-format.md, tip_force): a world-fixed
+// vector of the drawn amplitude whose direction is "lateral" (perpendicular to the rest tip
+// tangent, random azimuth), "tangent" (the rest tip tangent, pointing out of the filopodium),
+// "random" or a given vector. With a period, a new direction is drawn after that many frames (the
 // period itself drawn from its range each time) and applies from the first step after that
 // frame.
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
-// The driven core's path (SCENE_FORMAT.md, [cell.trajectory]): piecewise linear in time through
-// (frame 0, body.center) and the waypoints; after the last waypoint the core stays.
+// The driven core's path (docs/scene-format.md, [cell.trajectory]): piecewise linear in time
+// through (frame 0, body.center) and the waypoints; after the last waypoint the core stays.
 #include <vector>
 
 #include "common/types.h"

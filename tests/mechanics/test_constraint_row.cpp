@@ -1,5 +1,5 @@
-// Rows: the stopping measure of ARCHITECTURE.md ("Response") case by case, the structural checks,
-// and warm starting by key.
+// Rows: the stopping measure of docs/architecture.md ("Response") case by case, the structural
+// checks, and warm starting by key.
 #include <gtest/gtest.h>
 
 #include <limits>

@@ -1,9 +1,9 @@
 // A body–body contact patch at the level of the constraint layer: two elastic blocks (spring
 // lattices of 6×6×6 nodes, 0.5 µm apart, E ≈ 10 kPa, each held by a kinematic core that is
-// eliminated from its DoFs as ARCHITECTURE.md's drivers do), pressed face to face with a curved
-// indentation profile, one contact row per facing node pair. Nearby rows couple strongly through
-// each block's elasticity (W is a smooth kernel), the classic slow case for Gauss–Seidel. The
-// checks are on the blocks' own positions after the correction; the figures are sweeps and
+// eliminated from its DoFs as docs/architecture.md's drivers do), pressed face to face with a
+// curved indentation profile, one contact row per facing node pair. Nearby rows couple strongly
+// through each block's elasticity (W is a smooth kernel), the classic slow case for Gauss–Seidel.
+// The checks are on the blocks' own positions after the correction; the figures are sweeps and
 // times for both modes.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Infeasible steps are detected and named (ARCHITECTURE.md, "Response"), feasible ones are not
+// Infeasible steps are detected and named (docs/architecture.md, "Response"), feasible ones are not
 // flagged, whatever the solver's trouble. Mechanical cases go through Compliance with test
 // components; random cases have an infeasibility planted by construction (Farkas: a d ≥ 0 on the
 // contacts with W d = 0 and qᵀd < 0), which the enumeration confirms independently.

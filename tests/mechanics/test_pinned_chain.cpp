@@ -1,4 +1,4 @@
-// The hard case of ARCHITECTURE.md's scale warning, at the level of the constraint layer: a
+// The hard case of docs/architecture.md's scale warning, at the level of the constraint layer: a
 // filopodium-like chain pinned at its root (a free hinge: its rotation is held only by the mass
 // floor), pushed by a tip force flat against a plane. Every contact row and the root rows couple
 // through the chain's soft rigid modes. The figures are the PGS sweeps per step; the checks are

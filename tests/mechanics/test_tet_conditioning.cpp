@@ -1,5 +1,5 @@
 // The conditioning of a cell body's system A = M + hD + h²K over its free nodes, for the paper's
-// material and time step (ARCHITECTURE.md, "Scale warning"): with the core prescribed and the
+// material and time step (docs/architecture.md, "Scale warning"): with the core prescribed and the
 // mass floor on it must stay below 1e8. λ_max is bounded from above (Gershgorin) and λ_min
 // estimated by inverse iteration with the body's own factorisation, so the estimate errs high.
 #include <gtest/gtest.h>

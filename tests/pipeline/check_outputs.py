@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Reads a filosim output folder with tifffile (an independent TIFF reader) and checks it
-against OUTPUTS.md and the expectations given as JSON on the command line:
+against docs/outputs.md and the expectations given as JSON on the command line:
 
   check_outputs.py OUT '{"sequence": "01", "frames": 3, "size_xyz": [24, 16, 8],
                          "voxel_um": [0.5, 0.5, 1.0], "frame_interval_s": 120,

@@ -1,5 +1,5 @@
-// run.json has every key OUTPUTS.md lists, with the right types and the run's figures;
-// steps.csv has exactly OUTPUTS.md's columns; a run gives byte-identical results for any
+// run.json has every key docs/outputs.md lists, with the right types and the run's figures;
+// steps.csv has exactly docs/outputs.md's columns; a run gives byte-identical results for any
 // thread count.
 #include <gtest/gtest.h>
 
@@ -160,7 +160,7 @@ TEST(StepsCsv, HasTheContractsColumnsAndOneRowPerStep) {
   }
 }
 
-// contacts.csv: one row per frame and pair, naming the components as OUTPUTS.md says.
+// contacts.csv: one row per frame and pair, naming the components as docs/outputs.md says.
 TEST(ContactsCsv, NamesTheComponentsAndTheFrame) {
   SmallScene s = two_touching_cells();
   const FinishedRun run = run_small_scene("contacts-csv", s);

@@ -134,7 +134,7 @@ bool starts_with(const std::string& s, const std::string& prefix) {
 }
 
 // A finer split of a planned stage ("optics.camera.integration" below "optics.camera") may be
-// listed too (OUTPUTS.md); anything else must be planned, and everything planned is listed.
+// listed too (docs/outputs.md); anything else must be planned, and everything planned is listed.
 void expect_planned_stages(const FinishedRun& run, const nlohmann::json& report) {
   const std::vector<std::string> plan = plan_stages(run.scene);
   const std::set<std::string> planned(plan.begin(), plan.end());

@@ -26,7 +26,7 @@ ParticlePositions rest_positions(const Texture& t, const Geometry& g) {
   return p;
 }
 
-// particles_per_um3 is "the mean particle density inside cells" (SCENE_FORMAT.md): at any
+// particles_per_um3 is "the mean particle density inside cells" (docs/scene-format.md): at any
 // contrast, whatever mean the noise happens to have over the cell.
 TEST(BodyParticles, MeanDensityMatchesTheRequestWithin2Percent) {
   const Geometry g = box_cell(Vec3::Zero(), Vec3::Constant(5), Vec3i::Constant(10));

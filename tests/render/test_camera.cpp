@@ -1,4 +1,4 @@
-// The camera model of SCENE_FORMAT.md on flat signals: mean and variance of 10⁶ voxels against
+// The camera model of docs/scene-format.md on flat signals: mean and variance of 10⁶ voxels against
 // the model's formulas for each noise term alone and all together, clipping, bit depths, and
 // reproducibility (seed, frame, threads).
 #include <gtest/gtest.h>
@@ -44,7 +44,7 @@ CameraSpec test_camera() {
   return c;
 }
 
-// SCENE_FORMAT.md: mean = offset + gain (QE photons + dark), variance = gain² (QE photons
+// docs/scene-format.md: mean = offset + gain (QE photons + dark), variance = gain² (QE photons
 // [shot] + dark [dark] + readout² [readout]) + 1/12 when the value before rounding is
 // continuous (read-out noise on, or a non-integer gain with noise present).
 Moments model(const CameraSpec& c, const OpticsEffects& e, double signal) {

@@ -1,5 +1,5 @@
 #pragma once
-// An independent geometric audit of interpenetration (ARCHITECTURE.md: a penetration is a
+// An independent geometric audit of interpenetration (docs/architecture.md: a penetration is a
 // negative surface-to-surface distance), computed from node positions alone with the exact
 // closed forms of geometry/closest_points.h and a solid-angle inside test, never from the
 // solver's own gaps.

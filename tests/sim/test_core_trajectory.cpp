@@ -11,7 +11,7 @@
 namespace filosim {
 namespace {
 
-// The path of SCENE_FORMAT.md written out here: piecewise linear in frame time through
+// The path of docs/scene-format.md written out here: piecewise linear in frame time through
 // (0, start) and the waypoints, constant after the last.
 Vec3 expected_centre(const Vec3& start, const std::vector<Waypoint>& waypoints, double t) {
   double t0 = 0.0;

@@ -90,7 +90,7 @@ TEST(Roots, StayOnTheBodyAndAClampedFrameTurnsWithIt) {
   std::printf("reported max attachment error %.2e um\n", reported);
   EXPECT_LT(reported, 1e-4);
   // The orientation rows are met to the solver's tolerance in rad × the filopodium radius
-  // (ARCHITECTURE.md, "Response"), and their entries are the linearised rate ½ curl v, so what
+  // (docs/architecture.md, "Response"), and their entries are the linearised rate ½ curl v, so what
   // is left after a step is second order in the step's rotation: hold the frame to the same
   // 1e-4 um as the position, measured at the filopodium's surface.
   for (std::size_t i : {0u, 1u}) {

@@ -5,7 +5,7 @@
 #include "common/types.h"
 
 // bullet-float64 defines BT_USE_DOUBLE_PRECISION; without it btScalar is float and GJK's
-// absolute tolerances are wrong below ~1 mm features (ARCHITECTURE.md, "Collision").
+// absolute tolerances are wrong below ~1 mm features (docs/architecture.md, "Collision").
 static_assert(sizeof(btScalar) == 8, "filosim links Bullet in double precision (bullet-float64)");
 
 namespace filosim {

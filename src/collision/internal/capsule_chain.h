@@ -1,6 +1,6 @@
 #pragma once
 // A filopodium as the proximity layer sees it: its segments as capsules of its radius, with the
-// two filters of its self pairs (ARCHITECTURE.md, "Collision").
+// two filters of its self pairs (docs/architecture.md, "Collision").
 #include <vector>
 
 #include "collision/internal/pair_geometry.h"
@@ -27,7 +27,7 @@ class CapsuleChain {
   /// Segments s0 < s1 closer along the chain than a capsule reaches: the arc length between them
   /// at rest is below 2r + alarm. A straight chain then has no self pair at all (its segments'
   /// surfaces are exactly that arc length minus 2r apart), and a chain bent back onto itself
-  /// has them. "Adjacent segments" of SCENE_FORMAT.md are the special case s1 = s0 + 1.
+  /// has them. "Adjacent segments" of docs/scene-format.md are the special case s1 = s0 + 1.
   bool neighbours(int s0, int s1) const;
 
   /// The root filter against the chain's own body: its first segment against the triangles it

@@ -1,6 +1,6 @@
 #pragma once
 // The narrowphase pairs done by Bullet's GJK (and EPA for intersecting cores): capsule–triangle
-// and our primitives against convex obstacles (ARCHITECTURE.md, "Collision").
+// and our primitives against convex obstacles (docs/architecture.md, "Collision").
 #include <optional>
 
 #include "collision/internal/gjk_query.h"

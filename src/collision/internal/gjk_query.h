@@ -1,5 +1,5 @@
 #pragma once
-// Bullet's GJK closest points between two convex shapes, set up for µm (ARCHITECTURE.md,
+// Bullet's GJK closest points between two convex shapes, set up for µm (docs/architecture.md,
 // "Collision"), with EPA for intersecting cores, counted.
 //
 // Bullet's absolute defaults on this path, each checked for µm:

@@ -1,6 +1,6 @@
 #pragma once
 // One btDbvt over a component's primitives (leaf data = primitive index), refitted bottom-up
-// every step as btSoftBody does (ARCHITECTURE.md, "Collision": a standalone tree refits 10k
+// every step as btSoftBody does (docs/architecture.md, "Collision": a standalone tree refits 10k
 // leaves in ~0.4 ms where a btCollisionWorld of 10k moving objects spends 10–18 ms in
 // updateAabbs). The topology is built once from the first volumes and never changes: refitting
 // only recomputes each node's box from its children, so pairs are never missed, and the tree

@@ -1,6 +1,6 @@
 #pragma once
 // One component of the proximity layer (a body, a chain or an obstacle) with its tree, and the
-// pair class of two components (SCENE_FORMAT.md, [effects]).
+// pair class of two components (docs/scene-format.md, [effects]).
 #include <deque>
 #include <memory>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// Bullet shapes for the scene's [[obstacle]] entries and its walls (SCENE_FORMAT.md). All are
+// Bullet shapes for the scene's [[obstacle]] entries and its walls (docs/scene-format.md). All are
 // static: a plane (btStaticPlaneShape, solid behind its normal), a box (btBoxShape, margin 0), a
 // sphere (btSphereShape, whose margin is its radius), a triangle mesh from OBJ/STL
 // (btBvhTriangleMeshShape over a btTriangleMesh; coordinates in µm plus `offset`), and the

@@ -1,5 +1,5 @@
 #pragma once
-// Ground truth (stage output.labels; OUTPUTS.md): per frame the cell masks (man_seg and
+// Ground truth (stage output.labels; docs/outputs.md): per frame the cell masks (man_seg and
 // man_track, labelled by track), the filopodium masks, the filopodium centrelines and the cell
 // tracks; at the end man_track.txt, filopodia.json and tracks.csv.
 #include <map>

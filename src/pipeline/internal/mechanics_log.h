@@ -1,6 +1,6 @@
 #pragma once
 // steps.csv (one row per mechanical step) and contacts.csv (per frame, the pairs of components
-// in contact), OUTPUTS.md. Rows are streamed to temporary files and renamed at the end.
+// in contact), docs/outputs.md. Rows are streamed to temporary files and renamed at the end.
 #include <fstream>
 #include <memory>
 #include <vector>

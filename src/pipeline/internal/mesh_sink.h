@@ -1,5 +1,5 @@
 #pragma once
-// VTK meshes of every frame (stage output.meshes; OUTPUTS.md, "Meshes"): one .vtu of all cell
+// VTK meshes of every frame (stage output.meshes; docs/outputs.md, "Meshes"): one .vtu of all cell
 // bodies and one .vtp of all filopodia per frame, indexed by cells.pvd.
 #include <vector>
 

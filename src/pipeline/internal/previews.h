@@ -1,5 +1,5 @@
 #pragma once
-// PNG previews (stage output.previews; OUTPUTS.md, "Previews"): maximum intensity projections
+// PNG previews (stage output.previews; docs/outputs.md, "Previews"): maximum intensity projections
 // of the first, middle and last frames side by side (XY above XZ, as the paper's Fig. 1), XY
 // and XZ slices through each of those frames' centre (as Fig. 2), and the same for the labels
 // in colour; every picture with a 5 µm scale bar.

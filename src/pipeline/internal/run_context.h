@@ -17,7 +17,7 @@ struct RunContext {
   std::filesystem::path out;
   StageClock& clock;
 
-  /// Frame numbers have 3 digits, 4 when there are more than 1000 frames (OUTPUTS.md).
+  /// Frame numbers have 3 digits, 4 when there are more than 1000 frames (docs/outputs.md).
   std::string frame_number(int frame) const {
     char buffer[16];
     std::snprintf(buffer, sizeof buffer, scene.info.frames > 1000 ? "%04d" : "%03d", frame);

@@ -1,5 +1,5 @@
 #pragma once
-// run.json (OUTPUTS.md): the machine-readable facts of a run.
+// run.json (docs/outputs.md): the machine-readable facts of a run.
 #include <nlohmann/json.hpp>
 
 #include "pipeline/internal/run_context.h"

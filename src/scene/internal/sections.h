@@ -1,5 +1,5 @@
 #pragma once
-// The readers of the scene's sections, one per table of SCENE_FORMAT.md, and the checks
+// The readers of the scene's sections, one per table of docs/scene-format.md, and the checks
 // between sections. Effects are read first: the other sections warn about keys that configure
 // an effect which is off.
 #include <filesystem>

@@ -1,4 +1,4 @@
-// The paper's cells and scene (SCENE_FORMAT.md, "the published two-cell scenario"): meshing at
+// The paper's cells and scene (docs/scene-format.md, "the published two-cell scenario"): meshing at
 // 1 µm and 0.5 µm, and a collision-free start with 12 filopodia per cell for several seeds.
 // Slow (tens of seconds): the "heavy" suite.
 #include <gtest/gtest.h>
