@@ -9,13 +9,25 @@ PcgResult solve_pcg(const std::function<void(const VecX&, VecX&)>& multiply,
                     const std::function<void(const VecX&, VecX&)>& precondition, const VecX& b,
                     VecX& x, double tolerance, int max_iterations) {
   PcgResult result;
-  x = VecX::Zero(b.size());
   VecX r = b, z(b.size()), q(b.size());
   precondition(r, z);
-  double rz = r.dot(z);
-  const double reference = std::sqrt(rz);
+  const double reference = std::sqrt(r.dot(z));
   if (!(reference > 0.0)) {  // b = 0 (or P⁻¹ not positive on it): x = 0
-    result.converged = std::isfinite(rz) && rz == 0.0;
+    result.converged = reference == 0.0;
+    x = VecX::Zero(b.size());
+    return result;
+  }
+  if (x.size() == b.size()) {  // a starting guess
+    multiply(x, q);
+    r = b - q;
+    precondition(r, z);
+  } else {
+    x = VecX::Zero(b.size());
+  }
+  double rz = r.dot(z);
+  result.relative_residual = std::sqrt(std::max(rz, 0.0)) / reference;
+  if (result.relative_residual <= tolerance) {
+    result.converged = true;
     return result;
   }
   VecX p = z;

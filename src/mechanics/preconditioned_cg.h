@@ -17,9 +17,10 @@ struct PcgResult {
   double relative_residual = 0.0;
 };
 
-/// Solves A x = b from x = 0. `multiply(v, out)`: out = A v; `precondition(r, out)`:
-/// out = P⁻¹ r. Stops when the residual's P⁻¹-norm is at most `tolerance` times b's, after
-/// `max_iterations`, or when a number is not finite (then converged = false).
+/// Solves A x = b, starting from x if it has b's size and from 0 otherwise. `multiply(v, out)`: out
+/// = A v; `precondition(r, out)`: out = P⁻¹ r. Stops when the residual's P⁻¹-norm is at most
+/// `tolerance` times b's, after `max_iterations`, or when a number is not finite (then converged =
+/// false).
 PcgResult solve_pcg(const std::function<void(const VecX&, VecX&)>& multiply,
                     const std::function<void(const VecX&, VecX&)>& precondition, const VecX& b,
                     VecX& x, double tolerance, int max_iterations);

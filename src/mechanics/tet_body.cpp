@@ -197,8 +197,9 @@ StepStatus TetBody::solve_free_motion(const VecX& b_free, VecX& dv_free) {
   };
   last_iterations_ = 0;
   if (compliance_mode_ == ComplianceMode::exact) return factor_and_solve();
-  // Ã⁻¹ preconditions this step's A (see the header).
+  // Ã⁻¹ preconditions this step's A (see the header); the last step's solution starts it.
   const SparseUpper& a = system_.matrix();
+  dv_free = last_free_velocity_change_;
   const PcgResult pcg =
       solve_pcg([&](const VecX& v, VecX& out) { out = a.selfadjointView<Eigen::Upper>() * v; },
                 [&](const VecX& r, VecX& out) {
@@ -207,8 +208,12 @@ StepStatus TetBody::solve_free_motion(const VecX& b_free, VecX& dv_free) {
                 },
                 b_free, dv_free, free_motion_tolerance, free_motion_max_iterations);
   last_iterations_ = pcg.iterations;
-  if (pcg.converged) return StepStatus::ok;
-  return factor_and_solve();
+  if (!pcg.converged) {
+    const StepStatus direct = factor_and_solve();
+    if (direct != StepStatus::ok) return direct;
+  }
+  last_free_velocity_change_ = dv_free;
+  return StepStatus::ok;
 }
 
 void TetBody::evaluate_elements(const Mat3X& x, ElementState& state) const {

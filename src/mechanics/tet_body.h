@@ -170,6 +170,7 @@ class TetBody final : public Component {
   mutable RestCompliance rest_compliance_;  // warped: its cache grows in compliance()
   std::vector<Mat3> node_rotations_;        // warped: per free node
   int last_iterations_ = 0;
+  VecX last_free_velocity_change_;  // warped: the last free motion's Δv, the next one's start
   long factorizations_ = 0;
 };
 

@@ -92,8 +92,15 @@ TEST(PreconditionedCg, SolvesAnSpdSystemToTheTolerance) {
   ASSERT_TRUE(result.converged);
   EXPECT_LE(result.relative_residual, 1e-12);
   EXPECT_LT((x - a.ldlt().solve(rhs)).norm(), 1e-9 * x.norm());
-  // An exact preconditioner converges in one iteration; b = 0 gives x = 0 at once.
+  // Started from the solution it stops at once; from 0 an exact preconditioner converges in
+  // one iteration; b = 0 gives x = 0 at once.
+  const PcgResult again = solve_pcg(
+      [&](const VecX& v, VecX& out) { out = a * v; },
+      [&](const VecX& r, VecX& out) { out = r.cwiseQuotient(diagonal); }, rhs, x, 1e-8, 200);
+  EXPECT_TRUE(again.converged);
+  EXPECT_EQ(again.iterations, 0);
   const MatX inverse = a.inverse();
+  x.resize(0);
   EXPECT_EQ(solve_pcg([&](const VecX& v, VecX& out) { out = a * v; },
                       [&](const VecX& r, VecX& out) { out = inverse * r; }, rhs, x, 1e-10, 5)
                 .iterations,
