@@ -28,8 +28,54 @@ LcpProblem make_lcp_problem(std::span<const ConstraintRow> rows,
   return p;
 }
 
+namespace {
+
+// δ = q + Wλ, and (when `terms` is given) Σ_j |W_ij λ_j| per row, in one pass over the columns
+// of W whose λ_j is not zero: a column with λ_j = 0 adds exact zeros, so skipping it changes no
+// bit, and in the subspace steps' trial points most contacts are released.
+void product_pass(const LcpProblem& problem, const Eigen::Ref<const VecX>& impulse, VecX& violation,
+                  VecX* terms) {
+  const Eigen::SparseMatrix<double>& w = problem.compliance;
+  violation = VecX::Zero(problem.size());  // Wλ first, then q: the sum as Eigen forms it
+  if (terms != nullptr) *terms = problem.free_violation.cwiseAbs();
+  for (Eigen::Index j = 0; j < w.outerSize(); ++j) {
+    const double lambda = impulse[j];
+    if (lambda == 0.0) continue;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(w, j); it; ++it) {
+      const double term = it.value() * lambda;
+      violation[it.row()] += term;
+      if (terms != nullptr) (*terms)[it.row()] += std::abs(term);
+    }
+  }
+  violation = problem.free_violation + violation;
+}
+
+// The rounding bound of violation_roundoff_um() from the summed magnitudes: row i of W has as
+// many entries as column i (both triangles stored).
+double roundoff_from_terms(const LcpProblem& problem, const VecX& terms) {
+  const Eigen::SparseMatrix<double>& w = problem.compliance;
+  const double eps = std::numeric_limits<double>::epsilon();
+  double worst = 0;
+  for (Eigen::Index i = 0; i < problem.size(); ++i) {
+    const double count = 1.0 + static_cast<double>(w.outerIndexPtr()[i + 1] - w.outerIndexPtr()[i]);
+    worst = std::max(worst, eps * (count + 1) * terms[i] * problem.residual_scale[i]);
+  }
+  return worst;
+}
+
+}  // namespace
+
 VecX violations(const LcpProblem& problem, const Eigen::Ref<const VecX>& impulse) {
-  return problem.free_violation + problem.compliance * impulse;
+  VecX violation;
+  product_pass(problem, impulse, violation, nullptr);
+  return violation;
+}
+
+double violations_with_roundoff(const LcpProblem& problem, const Eigen::Ref<const VecX>& impulse,
+                                VecX& violation) {
+  VecX terms;
+  product_pass(problem, impulse, violation, &terms);
+  return roundoff_from_terms(problem, terms);
 }
 
 WorstResidual worst_residual(const LcpProblem& problem, const Eigen::Ref<const VecX>& violation,
@@ -45,22 +91,8 @@ WorstResidual worst_residual(const LcpProblem& problem, const Eigen::Ref<const V
 }
 
 double violation_roundoff_um(const LcpProblem& problem, const Eigen::Ref<const VecX>& impulse) {
-  const Eigen::Index m = problem.size();
-  VecX terms = problem.free_violation.cwiseAbs();
-  VecX count = VecX::Ones(m);
-  const Eigen::SparseMatrix<double>& w = problem.compliance;
-  for (Eigen::Index j = 0; j < w.outerSize(); ++j) {
-    for (Eigen::SparseMatrix<double>::InnerIterator it(w, j); it; ++it) {
-      terms[it.row()] += std::abs(it.value() * impulse[j]);
-      count[it.row()] += 1;
-    }
-  }
-  const double eps = std::numeric_limits<double>::epsilon();
-  double worst = 0;
-  for (Eigen::Index i = 0; i < m; ++i) {
-    worst = std::max(worst, eps * (count[i] + 1) * terms[i] * problem.residual_scale[i]);
-  }
-  return worst;
+  VecX violation;
+  return violations_with_roundoff(problem, impulse, violation);
 }
 
 std::vector<Eigen::Index> non_finite_rows(const LcpProblem& problem,

@@ -51,6 +51,11 @@ WorstResidual worst_residual(const LcpProblem& problem, const Eigen::Ref<const V
 /// whose residual is not larger than this certifies nothing (huge impulses that cancel).
 double violation_roundoff_um(const LcpProblem& problem, const Eigen::Ref<const VecX>& impulse);
 
+/// violations() and violation_roundoff_um() in one pass over W (the subspace steps' trial
+/// points need both): writes δ to `violation` and returns the rounding bound [µm].
+double violations_with_roundoff(const LcpProblem& problem, const Eigen::Ref<const VecX>& impulse,
+                                VecX& violation);
+
 /// The rows of the problem whose W entries, q, residual scale or given λ are not finite.
 std::vector<Eigen::Index> non_finite_rows(const LcpProblem& problem,
                                           const Eigen::Ref<const VecX>& impulse);

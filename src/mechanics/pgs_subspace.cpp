@@ -190,8 +190,8 @@ bool solve_active_direct(const LcpProblem& problem, const std::vector<Eigen::Ind
 // null direction of an infeasible problem) proves nothing and is refused.
 bool take_if_better(const LcpProblem& problem, double threshold_um, const VecX& candidate,
                     double f0, double r0, VecX& impulse, VecX& violation) {
-  if (violation_roundoff_um(problem, candidate) > threshold_um) return false;
-  VecX delta = violations(problem, candidate);
+  VecX delta;
+  if (violations_with_roundoff(problem, candidate, delta) > threshold_um) return false;
   const double f = objective(problem, candidate, delta);
   const double rounding =
       64 * std::numeric_limits<double>::epsilon() *
