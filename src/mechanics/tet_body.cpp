@@ -124,7 +124,7 @@ TetBody::TetBody(TetMesh mesh, const Material& material, const TetBodySettings& 
   core_reaction_impulses_ = VecX::Zero(3 * static_cast<Eigen::Index>(core_nodes_.size()));
 
   // The floor needs the rest stiffness diagonal; A's pattern is analysed once here.
-  evaluate_elements(positions_, state_);
+  update_element_state();
   pattern_.assemble(rest_, state_.rotated_gradients, lame_, blocks_);
   VecX stiffness_diagonal(mesh_.node_count());
   for (Eigen::Index i = 0; i < mesh_.node_count(); ++i) {
@@ -292,7 +292,7 @@ StepStatus TetBody::free_motion(double h) {
       !core_targets_.allFinite()) {
     return StepStatus::not_finite;
   }
-  evaluate_elements(positions_, state_);
+  update_element_state();
   pattern_.assemble(rest_, state_.rotated_gradients, lame_, blocks_);
   if (compliance_mode_ == ComplianceMode::warped) {
     if (h != rest_step_s_) factorize_rest_system(h);
@@ -340,6 +340,7 @@ StepStatus TetBody::free_motion(double h) {
   for (size_t c = 0; c < core_nodes_.size(); ++c) {
     positions_.col(core_nodes_[c]) = core_targets_.col(static_cast<Eigen::Index>(c));
   }
+  state_current_ = false;
   last_step_s_ = h;
   last_beta_ = beta;
   return StepStatus::ok;
@@ -385,6 +386,7 @@ void TetBody::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) {
   const Eigen::Map<const Mat3X> dv_nodes(dv.data(), 3, node_count());
   velocities_ += dv_nodes;
   positions_ += last_step_s_ * dv_nodes;
+  state_current_ = false;
   // The core rows of A Δv = Hᵀλ carry no constraint impulse (H has no core columns): the
   // driver supplies A_cf Δv_f = β K_cf Δv_f, the mass being diagonal.
   VecX k_dv;
@@ -404,17 +406,23 @@ double TetBody::kinetic_energy() const {
 }
 
 double TetBody::elastic_energy() const {
+  // The state at these positions is the next free motion's start: evaluated once for both.
+  update_element_state();
   double energy = 0.0;
-  for (Eigen::Index e = 0; e < mesh_.tet_count(); ++e) {
-    const auto k = static_cast<size_t>(e);
-    energy += tet_energy(rest_[k], lame_, element_positions(positions_, k));
-  }
+  for (size_t e = 0; e < rest_.size(); ++e) energy += tet_energy(rest_[e], lame_, state_.polar[e]);
   return energy;
+}
+
+void TetBody::update_element_state() const {
+  if (state_current_) return;
+  evaluate_elements(positions_, state_);
+  state_current_ = true;
 }
 
 void TetBody::set_positions(const Mat3X& positions_um) {
   assert(positions_um.cols() == node_count());
   positions_ = positions_um;
+  state_current_ = false;
 }
 
 void TetBody::set_velocities(const Mat3X& velocities_um_per_s) {

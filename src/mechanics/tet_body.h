@@ -160,8 +160,13 @@ class TetBody final : public Component {
   Mat3X core_targets_;
   VecX core_reaction_impulses_;  // 3|core| [pN·s]
   double last_step_s_ = 0.0;
-  double last_beta_ = 0.0;    // h r_K + h² of the last step
-  ElementState state_;        // at the positions of the last free_motion()
+  double last_beta_ = 0.0;  // h r_K + h² of the last step
+  // The element state at positions_ while state_current_ (elastic_energy() evaluates it at
+  // the end of a step, the next free_motion() uses it); otherwise at the last free motion's
+  // start, which the node rotations and blocks_ were computed from.
+  void update_element_state() const;
+  mutable ElementState state_;
+  mutable bool state_current_ = false;
   std::vector<Mat3> blocks_;  // K at those positions
 
   ComplianceMode compliance_mode_;

@@ -77,7 +77,10 @@ Mat3 tet_deformation_gradient(const TetRestData& rest, const Mat34& x) {
 }
 
 double tet_energy(const TetRestData& rest, const LameParameters& lame, const Mat34& x) {
-  const PolarRotation polar = polar_rotation(tet_deformation_gradient(rest, x));
+  return tet_energy(rest, lame, polar_rotation(tet_deformation_gradient(rest, x)));
+}
+
+double tet_energy(const TetRestData& rest, const LameParameters& lame, const PolarRotation& polar) {
   const Mat3 strain = polar.stretch - Mat3::Identity();
   const double trace = strain.trace();
   return rest.volume_um3 *

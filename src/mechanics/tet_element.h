@@ -42,6 +42,8 @@ Mat3 tet_deformation_gradient(const TetRestData& rest, const Mat34& x);
 
 /// Elastic energy [pN·µm].
 double tet_energy(const TetRestData& rest, const LameParameters& lame, const Mat34& x);
+/// The same from the polar decomposition of the element's F (as tet_force takes it).
+double tet_energy(const TetRestData& rest, const LameParameters& lame, const PolarRotation& polar);
 /// Nodal elastic forces f = −R K_e (Rᵀx − X) [pN], 3×4.
 Mat34 tet_force(const TetRestData& rest, const LameParameters& lame, const Mat34& x);
 /// The same with the rotation already known (the body computes it once per element and step).
