@@ -18,6 +18,7 @@ filosim_add_test_suite(sim_heavy
           graded_ball.cpp
           test_hertz.cpp
           test_mass_floor.cpp
+          test_sofa_spheres.cpp
   LIBS filosim::sim filosim::geometry filosim::scene
   LABELS heavy
   TIMEOUT 1800)
