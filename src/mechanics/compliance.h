@@ -3,16 +3,17 @@
 // docs/architecture.md, "Response"), and the correction that an impulse λ causes.
 //
 // For every component c that some row touches: H_c (m_c × n_c, sparse, the rows touching c in
-// ascending order) and its block W_c = h H_c A_c⁻¹ H_cᵀ from c's own factorisation
-// (Component::compliance: one forward substitution L⁻¹ H_cᵀ for a body's Cholesky factor, the
-// block Thomas sweep for a beam chain). W is the sum of the W_c scattered to the global rows, so
+// ascending order) and its block W_c = h H_c A_c⁻¹ H_cᵀ from c's own operator
+// (Component::compliance: for a body, one forward substitution L⁻¹ H_cᵀ with this step's factor
+// in the exact mode, or the cached rest compliance rotated per node in the warped mode,
+// tet_body.h; the block Thomas sweep for a beam chain). W is the sum of the W_c scattered to the global rows, so
 // two rows couple only when they share a component. Components are processed in parallel
 // (oneTBB); W is summed serially in component order, so its bits do not depend on the thread
 // count.
 //
 // The correction of component c, Δv_c = A_c⁻¹ H_cᵀ λ_c, goes through
-// Component::apply_impulse(H_cᵀ λ_c): one more back-substitution per component (~2 nnz(L) flops
-// for a body, O(36 n) for a beam chain), the only way the Component interface moves a component
+// Component::apply_impulse(H_cᵀ λ_c): one more solve per component with the same operator
+// (~4 nnz(L) flops for a body, O(36 n) for a beam chain), the only way the Component interface moves a component
 // (rotations advance through its exponential map).
 #include <functional>
 #include <span>

@@ -103,8 +103,11 @@ class TetBody final : public Component {
   Mat3X elastic_forces() const;
   /// K = Σ R K_e Rᵀ at the current positions, 3n×3n [pN/µm] (for tests and reports).
   Eigen::SparseMatrix<double> stiffness_matrix() const;
-  /// A over the free DoFs (upper triangle) as last factorised by free_motion().
+  /// A over the free DoFs (upper triangle) as last assembled by free_motion() (the rest
+  /// system A₀ after construction in the warped mode).
   const SparseUpper& system_matrix() const { return system_.matrix(); }
+  /// The last factorisation of A (every step in the exact mode, only on a conjugate-gradient
+  /// fallback in the warped mode).
   const SparseCholesky& factorization() const { return cholesky_; }
   /// von Mises stress per tetrahedron at the current positions [Pa].
   VecX von_mises_stress() const;
