@@ -100,10 +100,17 @@ MatX RestCompliance::quadratic_form(const SparseRowMatrix& rows) {
   const auto used = 3 * static_cast<Eigen::Index>(node_.size());
   MatX t = MatX::Zero(used, k);
   for (Eigen::Index r = 0; r < k; ++r) {
-    for (int e = begin[static_cast<std::size_t>(r)]; e < begin[static_cast<std::size_t>(r) + 1];
-         ++e) {
-      t.col(r) += value[static_cast<std::size_t>(e)] *
-                  blocks_.col(dof[static_cast<std::size_t>(e)]).head(used);
+    const int end = begin[static_cast<std::size_t>(r) + 1];
+    for (int e = begin[static_cast<std::size_t>(r)]; e < end;) {
+      // A node's entries in a row are consecutive (its columns ascend): taken together they are
+      // one product with the node's three columns of C, which reads and writes T's column once
+      // instead of once per entry.
+      const Eigen::Index node_dof = dof[static_cast<std::size_t>(e)] / 3 * 3;
+      Vec3 entry = Vec3::Zero();
+      for (; e < end && dof[static_cast<std::size_t>(e)] / 3 * 3 == node_dof; ++e) {
+        entry[dof[static_cast<std::size_t>(e)] - node_dof] += value[static_cast<std::size_t>(e)];
+      }
+      t.col(r).noalias() += blocks_.block(0, node_dof, used, 3) * entry;
     }
   }
   MatX w(k, k);

@@ -178,7 +178,9 @@ class TetBody final : public Component {
   mutable RestCompliance rest_compliance_;  // warped: its cache grows in compliance()
   std::vector<Mat3> node_rotations_;        // warped: per free node
   int last_iterations_ = 0;
-  VecX last_free_velocity_change_;  // warped: the last free motion's Δv, the next one's start
+  // warped: the last free motion's Δv, the next one's starting guess. State of the run: a
+  // resume that must reproduce a run bit for bit has to restore it.
+  VecX last_free_velocity_change_;
   long factorizations_ = 0;
 };
 
