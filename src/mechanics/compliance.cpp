@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 
+#include <algorithm>
 #include <functional>
 
 #include "common/error.h"
@@ -84,20 +85,57 @@ Compliance::Compliance(std::span<const ConstraintRow> rows, std::span<Component*
     blocks[t] = 0.5 * (block + block.transpose());
   });
 
-  // Serial sum in component order: the same bits for any thread count.
-  std::vector<Eigen::Triplet<double>> triplets;
+  w_ = scatter_blocks(blocks);
+}
+
+SparseMatrix Compliance::scatter_blocks(const std::vector<MatX>& blocks) const {
+  // Per global row: the components it touches (as indices into touched_, ascending) and its
+  // position among each one's rows.
+  struct Membership {
+    int touched;
+    Eigen::Index local;
+  };
+  std::vector<std::vector<Membership>> member(static_cast<std::size_t>(row_count_));
   for (std::size_t t = 0; t < touched_.size(); ++t) {
     const std::vector<Eigen::Index>& local = per_component_[touched_[t]].rows;
-    const auto m_c = static_cast<Eigen::Index>(local.size());
-    for (Eigen::Index l = 0; l < m_c; ++l) {
-      for (Eigen::Index k = 0; k < m_c; ++k) {
-        triplets.emplace_back(static_cast<int>(local[k]), static_cast<int>(local[l]),
-                              blocks[t](k, l));
-      }
+    for (std::size_t l = 0; l < local.size(); ++l) {
+      member[static_cast<std::size_t>(local[l])].push_back(
+          {static_cast<int>(t), static_cast<Eigen::Index>(l)});
     }
   }
-  w_.resize(row_count_, row_count_);
-  w_.setFromTriplets(triplets.begin(), triplets.end());
+  // Column j of W is the union of the row lists of j's components (each ascending), entries
+  // summed in component order: the same bits for any thread count. Built straight into
+  // compressed columns; a triplet list of every block entry, sorted and transposed, was a
+  // tenth of a crowded run.
+  std::vector<int> outer(static_cast<std::size_t>(row_count_) + 1, 0);
+  std::vector<int> inner;
+  std::vector<double> values;
+  std::vector<std::pair<Eigen::Index, double>> column;
+  for (Eigen::Index j = 0; j < row_count_; ++j) {
+    column.clear();
+    for (const Membership& m : member[static_cast<std::size_t>(j)]) {
+      const std::vector<Eigen::Index>& local = per_component_[touched_[m.touched]].rows;
+      const MatX& block = blocks[static_cast<std::size_t>(m.touched)];
+      for (std::size_t k = 0; k < local.size(); ++k) {
+        column.emplace_back(local[k], block(static_cast<Eigen::Index>(k), m.local));
+      }
+    }
+    // Stable: entries of one row keep their component order for the sum.
+    std::stable_sort(column.begin(), column.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t e = 0; e < column.size(); ++e) {
+      if (e > 0 && column[e].first == column[e - 1].first) {
+        values.back() += column[e].second;
+      } else {
+        inner.push_back(static_cast<int>(column[e].first));
+        values.push_back(column[e].second);
+      }
+    }
+    outer[static_cast<std::size_t>(j) + 1] = static_cast<int>(inner.size());
+  }
+  return Eigen::Map<const SparseMatrix>(row_count_, row_count_,
+                                        static_cast<Eigen::Index>(inner.size()), outer.data(),
+                                        inner.data(), values.data());
 }
 
 const Compliance::PerComponent& Compliance::of(int component) const {

@@ -6,15 +6,15 @@
 // ascending order) and its block W_c = h H_c A_c⁻¹ H_cᵀ from c's own operator
 // (Component::compliance: for a body, one forward substitution L⁻¹ H_cᵀ with this step's factor
 // in the exact mode, or the cached rest compliance rotated per node in the warped mode,
-// tet_body.h; the block Thomas sweep for a beam chain). W is the sum of the W_c scattered to the global rows, so
-// two rows couple only when they share a component. Components are processed in parallel
-// (oneTBB); W is summed serially in component order, so its bits do not depend on the thread
-// count.
+// tet_body.h; the block Thomas sweep for a beam chain). W is the sum of the W_c scattered to the
+// global rows, so two rows couple only when they share a component. Components are processed in
+// parallel (oneTBB); W is summed serially in component order, so its bits do not depend on the
+// thread count.
 //
 // The correction of component c, Δv_c = A_c⁻¹ H_cᵀ λ_c, goes through
 // Component::apply_impulse(H_cᵀ λ_c): one more solve per component with the same operator
-// (~4 nnz(L) flops for a body, O(36 n) for a beam chain), the only way the Component interface moves a component
-// (rotations advance through its exponential map).
+// (~4 nnz(L) flops for a body, O(36 n) for a beam chain), the only way the Component interface
+// moves a component (rotations advance through its exponential map).
 #include <functional>
 #include <span>
 #include <vector>
@@ -63,6 +63,8 @@ class Compliance {
     SparseRowMatrix jacobian;        ///< H_c
   };
   const PerComponent& of(int component) const;
+  /// W from the per-component blocks W_c (indexed like touched_), summed in component order.
+  SparseMatrix scatter_blocks(const std::vector<MatX>& blocks) const;
   /// Runs task(t) for every t < touched_.size(), in parallel, one task each.
   void for_each_touched(const std::function<void(std::size_t)>& task) const;
   VecX local_impulse(const PerComponent& pc, const Eigen::Ref<const VecX>& impulse) const;
