@@ -35,7 +35,9 @@ void RestCompliance::add_nodes(const std::vector<Eigen::Index>& free_nodes) {
   if (free_nodes.empty()) return;
   const auto needed = 3 * static_cast<Eigen::Index>(node_.size() + free_nodes.size());
   if (needed > blocks_.rows()) {
-    const Eigen::Index capacity = std::max<Eigen::Index>(needed, 2 * blocks_.rows());
+    // The side grows by a quarter (the memory by about half): doubling the side would quadruple
+    // a matrix that is already the body's largest.
+    const Eigen::Index capacity = std::max<Eigen::Index>(needed, blocks_.rows() * 5 / 4 + 192);
     MatX grown(capacity, capacity);
     const auto used = 3 * static_cast<Eigen::Index>(node_.size());
     grown.topLeftCorner(used, used) = blocks_.topLeftCorner(used, used);
