@@ -1,9 +1,9 @@
 #include "mechanics/tet_rotation.h"
 
-#include <Eigen/LU>
-
-#include <Eigen/SVD>
 #include <cmath>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
 
 namespace filosim {
 
