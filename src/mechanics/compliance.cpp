@@ -1,11 +1,6 @@
 #include "mechanics/compliance.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/partitioner.h>
-
 #include <algorithm>
-#include <functional>
 
 #include "common/error.h"
 
@@ -44,17 +39,6 @@ void throw_if_malformed(std::span<const ConstraintRow> rows, std::span<Component
 
 }  // namespace
 
-void Compliance::for_each_touched(const std::function<void(std::size_t)>& task) const {
-  // One task per component: bodies cost far more than chains and are adjacent in the list, and
-  // the default partitioner would give both bodies to one thread.
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, touched_.size(), 1),
-      [&](const tbb::blocked_range<std::size_t>& range) {
-        for (std::size_t t = range.begin(); t != range.end(); ++t) task(t);
-      },
-      tbb::simple_partitioner{});
-}
-
 Compliance::Compliance(std::span<const ConstraintRow> rows, std::span<Component* const> components,
                        double h)
     : row_count_(static_cast<Eigen::Index>(rows.size())), per_component_(components.size()) {
@@ -76,7 +60,7 @@ Compliance::Compliance(std::span<const ConstraintRow> rows, std::span<Component*
 
   // Each component alone: H_c and W_c = h H_c A_c⁻¹ H_cᵀ from its own factorisation.
   std::vector<MatX> blocks(touched_.size());
-  for_each_touched([&](std::size_t t) {
+  for_each_component(touched_.size(), [&](std::size_t t) {
     const int c = touched_[t];
     PerComponent& pc = per_component_[c];
     pc.jacobian.resize(static_cast<Eigen::Index>(pc.rows.size()), components[c]->dof_count());
@@ -174,7 +158,7 @@ void Compliance::apply_correction(const Eigen::Ref<const VecX>& impulse,
     throw NumericalError("Compliance::apply_correction: the impulse is not finite");
   }
   const VecX lambda = impulse;  // one copy shared read-only by the parallel tasks
-  for_each_touched([&](std::size_t t) {
+  for_each_component(touched_.size(), [&](std::size_t t) {
     const int c = touched_[t];
     components[c]->apply_impulse(generalized_impulse(c, lambda));
   });

@@ -15,7 +15,6 @@
 // Component::apply_impulse(H_cᵀ λ_c): one more solve per component with the same operator
 // (~4 nnz(L) flops for a body, O(36 n) for a beam chain), the only way the Component interface
 // moves a component (rotations advance through its exponential map).
-#include <functional>
 #include <span>
 #include <vector>
 
@@ -65,8 +64,6 @@ class Compliance {
   const PerComponent& of(int component) const;
   /// W from the per-component blocks W_c (indexed like touched_), summed in component order.
   SparseMatrix scatter_blocks(const std::vector<MatX>& blocks) const;
-  /// Runs task(t) for every t < touched_.size(), in parallel, one task each.
-  void for_each_touched(const std::function<void(std::size_t)>& task) const;
   VecX local_impulse(const PerComponent& pc, const Eigen::Ref<const VecX>& impulse) const;
 
   Eigen::Index row_count_ = 0;

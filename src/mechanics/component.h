@@ -21,6 +21,9 @@
 // velocity, both in world axes). Constraint rows (H) are written in that space.
 #include <Eigen/SparseCore>
 
+#include <cstddef>
+#include <functional>
+
 #include "common/types.h"
 
 namespace filosim {
@@ -34,6 +37,11 @@ enum class StepStatus {
 };
 
 const char* to_string(StepStatus s);
+
+/// Runs task(i) for every i < count in parallel, each index a oneTBB task of its own: in a
+/// component list the bodies are adjacent and far heavier than the chains, and the default
+/// partitioner would hand both bodies to one thread.
+void for_each_component(std::size_t count, const std::function<void(std::size_t)>& task);
 
 class Component {
  public:

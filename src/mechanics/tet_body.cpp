@@ -191,11 +191,12 @@ StepStatus TetBody::solve_free_motion(const VecX& b_free, VecX& dv_free) {
     const CholeskyStatus factor_status = cholesky_.factorize(system_.matrix());
     if (factor_status == CholeskyStatus::not_finite) return StepStatus::not_finite;
     if (factor_status != CholeskyStatus::ok) return StepStatus::not_positive_definite;
-    ++factorizations_;
+    last_factorized_ = true;
     dv_free = cholesky_.solve(b_free);
     return StepStatus::ok;
   };
   last_iterations_ = 0;
+  last_factorized_ = false;
   if (compliance_mode_ == ComplianceMode::exact) return factor_and_solve();
   // Ã⁻¹ preconditions this step's A (see the header); the last step's solution starts it.
   const SparseUpper& a = system_.matrix();

@@ -20,7 +20,7 @@
 //   constraint tolerance): A and Ã differ only where element rotations differ from their
 //   nodes', so a few iterations suffice (6 on average in the paper's two-cell scene at 1e-10).
 //   If they have not converged in free_motion_max_iterations, A is factorised and solved
-//   directly; factorizations() counts those steps.
+//   directly; last_free_motion_factorized() says so.
 #include <vector>
 
 #include "geometry/tet_mesh.h"
@@ -114,10 +114,10 @@ class TetBody final : public Component {
 
   ComplianceMode compliance_mode() const { return compliance_mode_; }
   /// Conjugate-gradient iterations of the last free motion (0 when it was solved directly),
-  /// factorisations of A so far (one per step in the exact mode), and the nodes whose rest
-  /// compliance is cached (warped mode).
+  /// whether it factorised A (always in the exact mode), and the nodes whose rest compliance is
+  /// cached (warped mode).
   int last_free_motion_iterations() const { return last_iterations_; }
-  long factorizations() const { return factorizations_; }
+  bool last_free_motion_factorized() const { return last_factorized_; }
   Eigen::Index rest_compliance_nodes() const { return rest_compliance_.cached_nodes(); }
 
  private:
@@ -181,7 +181,7 @@ class TetBody final : public Component {
   // warped: the last free motion's Δv, the next one's starting guess. State of the run: a
   // resume that must reproduce a run bit for bit has to restore it.
   VecX last_free_velocity_change_;
-  long factorizations_ = 0;
+  bool last_factorized_ = false;
 };
 
 }  // namespace filosim

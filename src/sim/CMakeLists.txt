@@ -3,5 +3,4 @@ filosim_add_module(sim
           simulation.cpp
           step_record.cpp tip_force_schedule.cpp trajectory.cpp
   PUBLIC_DEPS filosim::mechanics filosim::collision filosim::geometry filosim::scene
-              filosim::common
-  PRIVATE_DEPS ext::tbb)
+              filosim::common)

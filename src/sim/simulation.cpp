@@ -1,9 +1,5 @@
 #include "sim/simulation.h"
 
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/partitioner.h>
-
 #include <algorithm>
 #include <map>
 #include <optional>
@@ -104,16 +100,9 @@ void Simulation::Impl::drive() {
 void Simulation::Impl::free_motion() {
   const auto components = model.components();
   std::vector<StepStatus> status(components.size(), StepStatus::ok);
-  // One task per component: the bodies are adjacent in the list and far heavier than the
-  // chains, and the default partitioner would hand both to the same thread.
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, components.size(), 1),
-      [&](const tbb::blocked_range<std::size_t>& range) {
-        for (std::size_t i = range.begin(); i != range.end(); ++i) {
-          status[i] = components[i]->free_motion(scene.info.time_step_s);
-        }
-      },
-      tbb::simple_partitioner{});
+  for_each_component(components.size(), [&](std::size_t i) {
+    status[i] = components[i]->free_motion(scene.info.time_step_s);
+  });
   for (std::size_t i = 0; i < status.size(); ++i) {
     if (status[i] != StepStatus::ok) {
       throw NumericalError("step " + std::to_string(step) + ", free motion of " +
@@ -220,6 +209,7 @@ void Simulation::Impl::finish_record() {
   }
   for (int c = 0; c < model.body_count(); ++c) {
     record.body_cg_iterations += model.body(c).last_free_motion_iterations();
+    record.body_factorizations += model.body(c).last_free_motion_factorized();
   }
   for (Component* c : model.components()) {
     record.kinetic_energy += c->kinetic_energy();
@@ -281,11 +271,7 @@ const StepRecord& Simulation::step() {
   if (s.proximity) s.held = s.detect_now();
   const double detection_ms = 1e3 * clock.seconds();
   clock.restart();
-  long factorizations = 0;
-  for (int c = 0; c < s.model.body_count(); ++c) factorizations -= s.model.body(c).factorizations();
   s.free_motion();
-  for (int c = 0; c < s.model.body_count(); ++c) factorizations += s.model.body(c).factorizations();
-  s.record.body_factorizations = static_cast<int>(factorizations);
   s.record.ms_dynamics = 1e3 * clock.seconds();
   clock.restart();
   s.detect();

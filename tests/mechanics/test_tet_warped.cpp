@@ -176,8 +176,8 @@ TEST(TetWarped, FreeMotionIsTheExactStepAndTheCorrectionMatchesItsCompliance) {
   EXPECT_LT((pair.warped.positions() - pair.exact.positions()).cwiseAbs().maxCoeff(),
             1e-7 * motion);
   EXPECT_GT(pair.warped.last_free_motion_iterations(), 0);
-  EXPECT_EQ(pair.warped.factorizations(), 0);
-  EXPECT_EQ(pair.exact.factorizations(), 1);
+  EXPECT_FALSE(pair.warped.last_free_motion_factorized());
+  EXPECT_TRUE(pair.exact.last_free_motion_factorized());
 
   // The impulse moves the rows' values by exactly W λ / h (the layer scales W by h): the
   // constraints are met for the correction that is applied, not for a nearby one.
