@@ -10,7 +10,8 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// Factors to µm, s, pN, Pa, mg/µm³, rad, 1/s, mg. Density: 1 kg/m³ = 10⁶ mg / 10¹⁸ µm³.
+// Factors to µm, s, pN, Pa, mg/µm³, rad, 1/s, mg, Pa·s. Density: 1 kg/m³ = 10⁶ mg / 10¹⁸ µm³.
+// Viscosity: 1 Pa·s = 1 pN·s/µm²; water is about 1 mPa·s (1 cP).
 constexpr std::array kUnits = {
     UnitInfo{"nm", Dimension::length, 1e-3},      UnitInfo{"um", Dimension::length, 1.0},
     UnitInfo{"\u00b5m", Dimension::length, 1.0},  UnitInfo{"\u03bcm", Dimension::length, 1.0},
@@ -26,6 +27,8 @@ constexpr std::array kUnits = {
     UnitInfo{"deg", Dimension::angle, kDeg},      UnitInfo{"rad", Dimension::angle, 1.0},
     UnitInfo{"1/s", Dimension::rate, 1.0},        UnitInfo{"mg", Dimension::mass, 1.0},
     UnitInfo{"g", Dimension::mass, 1e3},          UnitInfo{"kg", Dimension::mass, 1e6},
+    UnitInfo{"Pa*s", Dimension::viscosity, 1.0},  UnitInfo{"mPa*s", Dimension::viscosity, 1e-3},
+    UnitInfo{"cP", Dimension::viscosity, 1e-3},
 };
 
 std::string_view trim(std::string_view s) {
@@ -47,6 +50,7 @@ std::string_view dimension_name(Dimension d) {
     case Dimension::angle: return "angle";
     case Dimension::rate: return "rate";
     case Dimension::mass: return "mass";
+    case Dimension::viscosity: return "viscosity";
   }
   return "?";
 }
@@ -62,6 +66,7 @@ std::string_view internal_unit(Dimension d) {
     case Dimension::angle: return "rad";
     case Dimension::rate: return "1/s";
     case Dimension::mass: return "mg";
+    case Dimension::viscosity: return "Pa*s";
   }
   return "";
 }
@@ -77,6 +82,7 @@ std::string_view example_quantity(Dimension d) {
     case Dimension::angle: return "20 deg";
     case Dimension::rate: return "0.1 1/s";
     case Dimension::mass: return "1 mg";
+    case Dimension::viscosity: return "1 mPa*s";
   }
   return "";
 }

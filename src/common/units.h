@@ -11,7 +11,18 @@
 
 namespace filosim {
 
-enum class Dimension { dimensionless, length, time, force, pressure, density, angle, rate, mass };
+enum class Dimension {
+  dimensionless,
+  length,
+  time,
+  force,
+  pressure,
+  density,
+  angle,
+  rate,
+  mass,
+  viscosity
+};
 
 /// "length", "time", ...: for messages.
 std::string_view dimension_name(Dimension d);

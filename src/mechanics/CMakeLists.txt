@@ -10,14 +10,17 @@ filosim_add_module(mechanics
           tet_element.cpp
           tet_mass.cpp
           tet_rotation.cpp
+          tet_slowest_mode.cpp
           tet_system_matrix.cpp
           # the warped compliance mode: rest compliance by node, free motion by PCG
           preconditioned_cg.cpp
           rest_compliance.cpp
           # filopodia: corotational Timoshenko beams, block Thomas
           beam_chain.cpp
+          beam_drag.cpp
           beam_element.cpp
           beam_mass.cpp
+          beam_relaxation.cpp
           beam_section.cpp
           block_tridiagonal.cpp
           rotation.cpp
@@ -28,6 +31,7 @@ filosim_add_module(mechanics
           lcp_certificate.cpp
           lcp_enumeration.cpp
           lcp_problem.cpp
+          mode_damping.cpp
           pgs.cpp
           pgs_subspace.cpp
           pgs_sweep.cpp

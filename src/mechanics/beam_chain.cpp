@@ -3,38 +3,91 @@
 #include <algorithm>
 #include <cassert>
 
+#include "mechanics/beam_relaxation.h"
 #include "mechanics/rotation.h"
 
 namespace filosim {
 
+namespace {
+
+double chain_length(const Mat3X& x) {
+  double length = 0.0;
+  for (Eigen::Index e = 0; e + 1 < x.cols(); ++e) length += (x.col(e + 1) - x.col(e)).norm();
+  return length;
+}
+
+// The 6×6 mass block of a node with rotation r (node axes → world).
+Mat6 node_mass_block(const BeamNodeMass& m, const Mat3& r) {
+  Mat6 block = Mat6::Zero();
+  block.topLeftCorner<3, 3>() = m.mass_mg * Mat3::Identity();
+  block.bottomRightCorner<3, 3>() = r * m.inertia_local * r.transpose();
+  return block;
+}
+
+std::vector<Mat6> mass_blocks(const std::vector<BeamNodeMass>& masses,
+                              const std::vector<Quat>& rotations) {
+  std::vector<Mat6> blocks;
+  for (std::size_t i = 0; i < masses.size(); ++i)
+    blocks.push_back(node_mass_block(masses[i], rotations[i].toRotationMatrix()));
+  return blocks;
+}
+
+}  // namespace
+
 BeamChain::BeamChain(const Mat3X& rest_positions, const std::vector<Quat>& rest_rotations,
-                     double radius_um, const Material& material, double time_step_s,
-                     double min_mass_ratio)
+                     double radius_um, const Material& material, const BeamChainSettings& settings)
     : section_(circular_beam_section(radius_um, material.young_pa, material.poisson)),
       material_(material),
+      drag_(slender_rod_drag(settings.medium_viscosity_pa_s, chain_length(rest_positions),
+                             radius_um)),
       positions_(rest_positions),
       rotations_(rest_rotations),
       velocities_(Matrix6X::Zero(6, rest_positions.cols())),
       loads_(Matrix6X::Zero(6, rest_positions.cols())) {
   const Eigen::Index n = rest_positions.cols();
   assert(n >= 2 && static_cast<Eigen::Index>(rest_rotations.size()) == n);
-  assert(time_step_s > 0 && min_mass_ratio >= 0);
+  assert(settings.time_step_s > 0 && settings.min_mass_ratio >= 0 &&
+         settings.min_damping_ratio >= 0);
   for (Quat& q : rotations_) q.normalize();
   for (Eigen::Index e = 0; e + 1 < n; ++e)
     elements_.push_back(make_beam_element_rest(section_, element_state(e)));
-  BlockTridiagonal rest_stiffness(n);
-  assemble(&rest_stiffness, nullptr);
+  ChainDynamics rest;
+  rest.stiffness.resize(n);
+  assemble(&rest.stiffness, nullptr);
+  rest.drag = beam_drag_blocks(rest_positions, drag_);
+  rest.rayleigh_mass_per_s = material.rayleigh_mass_per_s;
+  rest.rayleigh_stiffness_s = material.rayleigh_stiffness_s;
   std::vector<Mat6> diagonal(n);
-  for (Eigen::Index i = 0; i < n; ++i) diagonal[i] = rest_stiffness.diagonal(i);
+  for (Eigen::Index i = 0; i < n; ++i) diagonal[i] = rest.stiffness.diagonal(i);
+  const double h = settings.time_step_s;
+  const std::vector<BeamNodeMass> physical = beam_lumped_masses(
+      rest_positions, rotations_, radius_um, material.density_mg_per_um3, diagonal, 0.0);
   masses_ = beam_lumped_masses(rest_positions, rotations_, radius_um, material.density_mg_per_um3,
-                               diagonal, min_mass_ratio * time_step_s * time_step_s);
+                               diagonal, settings.min_mass_ratio * h * h);
+  if (settings.min_damping_ratio > 0) {
+    const FloorScale scale =
+        overdamping_floor_scale(rest, mass_blocks(physical, rotations_),
+                                mass_blocks(masses_, rotations_), settings.min_damping_ratio);
+    floor_scale_ = scale.scale;
+    slowest_mode_ = scale.mode;
+    for (std::size_t i = 0; i < masses_.size(); ++i) {
+      BeamNodeMass& m = masses_[i];
+      m.mass_mg = physical[i].mass_mg + floor_scale_ * (m.mass_mg - physical[i].mass_mg);
+      m.inertia_local =
+          physical[i].inertia_local + floor_scale_ * (m.inertia_local - physical[i].inertia_local);
+      m.floored = m.floored && floor_scale_ > 0;
+    }
+  } else {
+    rest.mass = mass_blocks(masses_, rotations_);
+    slowest_mode_ = slowest_clamped_mode(rest);
+  }
   system_.resize(n);
 }
 
 BeamChain::BeamChain(const FilopodiumGeometry& geometry, const Material& material,
-                     double time_step_s, double min_mass_ratio)
+                     const BeamChainSettings& settings)
     : BeamChain(geometry.rest_positions, geometry.rest_rotations, geometry.radius_um, material,
-                time_step_s, min_mass_ratio) {}
+                settings) {}
 
 BeamElementState BeamChain::element_state(Eigen::Index e) const {
   return {positions_.col(e), rotations_[e], positions_.col(e + 1), rotations_[e + 1]};
@@ -61,11 +114,7 @@ double BeamChain::assemble(BlockTridiagonal* stiffness, Matrix6X* forces) const 
 }
 
 Mat6 BeamChain::mass_block(Eigen::Index i) const {
-  const Mat3 r = rotations_[i].toRotationMatrix();
-  Mat6 m = Mat6::Zero();
-  m.topLeftCorner<3, 3>() = masses_[i].mass_mg * Mat3::Identity();
-  m.bottomRightCorner<3, 3>() = r * masses_[i].inertia_local * r.transpose();
-  return m;
+  return node_mass_block(masses_[i], rotations_[i].toRotationMatrix());
 }
 
 StepStatus BeamChain::free_motion(double h) {
@@ -75,15 +124,18 @@ StepStatus BeamChain::free_motion(double h) {
   Matrix6X forces;
   assemble(&stiffness, &forces);
   const double rm = material_.rayleigh_mass_per_s, rk = material_.rayleigh_stiffness_s;
-  // b = h (f_ext + f_el − r_M M v − (r_K + h) K v), A = (1 + h r_M) M + (h r_K + h²) K.
+  // b = h (f_ext + f_el − r_M M v − Ξ v − (r_K + h) K v),
+  // A = (1 + h r_M) M + h Ξ + (h r_K + h²) K.
   const Eigen::Map<const VecX> v(velocities_.data(), 6 * n);
   Matrix6X b = loads_ + forces;
   Eigen::Map<VecX>(b.data(), 6 * n) -= (rk + h) * stiffness.multiply(v);
   const double stiffness_factor = h * rk + h * h;
+  const std::vector<Mat6> drag = beam_drag_blocks(positions_, drag_);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Mat6 m = mass_block(i);
-    b.col(i) -= rm * m * velocities_.col(i);
-    system_.diagonal(i) = (1.0 + h * rm) * m + stiffness_factor * stiffness.diagonal(i);
+    b.col(i) -= (rm * m + drag[i]) * velocities_.col(i);
+    system_.diagonal(i) =
+        (1.0 + h * rm) * m + h * drag[i] + stiffness_factor * stiffness.diagonal(i);
     if (i + 1 < n) system_.lower(i) = stiffness_factor * stiffness.lower(i);
   }
   b *= h;

@@ -5,35 +5,50 @@
 // State per node: position x [µm], rotation q (unit quaternion, node axes → world), velocity
 // v = (linear [µm/s], angular ω [rad/s] in world axes); generalised DoF order node by node,
 // linear then angular. One step (component.h): with K the assembled Gauss–Newton tangent
-// (beam_element.h), D = r_M M + r_K K and the floored lumped masses M (beam_mass.h, inertia
-// turned with the node),
-//     A = (1 + h r_M) M + (h r_K + h²) K,   A Δv = h (f_ext + f_el − r_M M v − (r_K + h) K v),
+// (beam_element.h), D = r_M M + r_K K + Ξ with the floored lumped masses M (beam_mass.h,
+// inertia turned with the node, the floor lowered until the slowest mode is overdamped:
+// beam_relaxation.h) and the medium's drag Ξ at the step's start (beam_drag.h),
+//     A = (1 + h r_M) M + h Ξ + (h r_K + h²) K,
+//     A Δv = h (f_ext + f_el − r_M M v − Ξ v − (r_K + h) K v),
 // A block tridiagonal, factorised once per step by block Cholesky (block_tridiagonal.h).
 // Positions advance by x += h v, rotations by q ← exp(h ω) q. The gyroscopic term ω × Iω is
 // left out of the linearised step: the motion is quasi-static and ω small.
+#include <optional>
 #include <vector>
 
 #include "common/types.h"
 #include "geometry/filopodium_geometry.h"
+#include "mechanics/beam_drag.h"
 #include "mechanics/beam_element.h"
 #include "mechanics/beam_mass.h"
 #include "mechanics/block_tridiagonal.h"
 #include "mechanics/component.h"
+#include "mechanics/mode_damping.h"
 #include "scene/scene.h"
 
 namespace filosim {
 
 using Matrix6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
+/// The scene's numerical and medium settings for a chain (SolverSettings, MediumSpec).
+struct BeamChainSettings {
+  double time_step_s = 0.01;     ///< h the mass floor is computed for [s], > 0
+  double min_mass_ratio = 0.01;  ///< floor m >= ratio h² K_ii (beam_mass.h); >= 0
+  /// The damping ratio the slowest clamped mode is brought to by lowering the floor
+  /// (beam_relaxation.h); 0: the floor is kept whole.
+  double min_damping_ratio = 2.0;
+  double medium_viscosity_pa_s = 1e-3;  ///< the drag's μ (beam_drag.h); 0: no drag
+};
+
 class BeamChain final : public Component {
  public:
   /// rest_positions: 3×n, n >= 2 [µm]; rest_rotations: n node frames, local x the centreline
-  /// tangent; radius_um > 0; material: E, ν, density and Rayleigh coefficients; the mass floor
-  /// min_mass_ratio (>= 0) × time_step_s² × rest stiffness diagonal is computed once here.
+  /// tangent; radius_um > 0; material: E, ν, density and Rayleigh coefficients. The masses,
+  /// with their floor, and the slowest mode are computed once here.
   BeamChain(const Mat3X& rest_positions, const std::vector<Quat>& rest_rotations, double radius_um,
-            const Material& material, double time_step_s, double min_mass_ratio);
-  BeamChain(const FilopodiumGeometry& geometry, const Material& material, double time_step_s,
-            double min_mass_ratio);
+            const Material& material, const BeamChainSettings& settings);
+  BeamChain(const FilopodiumGeometry& geometry, const Material& material,
+            const BeamChainSettings& settings);
 
   // Component.
   Eigen::Index dof_count() const override { return 6 * node_count(); }
@@ -68,6 +83,12 @@ class BeamChain final : public Component {
   const BeamNodeMass& node_mass(Eigen::Index i) const { return masses_[i]; }
   /// Number of nodes whose mass or rotational inertia was raised to the floor.
   Eigen::Index floored_node_count() const;
+  /// The factor s in [0, 1] the floor excess was scaled by (beam_relaxation.h).
+  double floor_scale() const { return floor_scale_; }
+  /// The slowest mode of the chain clamped at its root, at rest, with the masses and damping it
+  /// is stepped with; nothing if its clamped stiffness was not positive definite.
+  const std::optional<ModeDamping>& slowest_mode() const { return slowest_mode_; }
+  const SlenderRodDrag& drag() const { return drag_; }
   /// A of the last free_motion(), and its status.
   const BlockTridiagonal& system_matrix() const { return system_; }
   StepStatus factorization_status() const { return factor_.status(); }
@@ -85,6 +106,9 @@ class BeamChain final : public Component {
   Material material_;
   std::vector<BeamElementRest> elements_;
   std::vector<BeamNodeMass> masses_;
+  SlenderRodDrag drag_;
+  double floor_scale_ = 1.0;
+  std::optional<ModeDamping> slowest_mode_;
 
   Mat3X positions_;
   std::vector<Quat> rotations_;

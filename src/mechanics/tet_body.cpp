@@ -12,6 +12,7 @@
 #include "mechanics/preconditioned_cg.h"
 #include "mechanics/tet_core.h"
 #include "mechanics/tet_mass.h"
+#include "mechanics/tet_slowest_mode.h"
 
 namespace filosim {
 
@@ -79,12 +80,13 @@ void node_incidences(const Mat4Xi& tets, Eigen::Index node_count, std::vector<in
 void check_parameters(const Material& material, const TetBodySettings& settings) {
   if (!(material.density_mg_per_um3 > 0.0) || !(material.rayleigh_mass_per_s >= 0.0) ||
       !(material.rayleigh_stiffness_s >= 0.0) || !(settings.time_step_s > 0.0) ||
-      !(settings.min_mass_ratio >= 0.0)) {
+      !(settings.min_mass_ratio >= 0.0) || !(settings.min_damping_ratio >= 0.0)) {
     std::ostringstream msg;
-    msg << "tet body needs density > 0, Rayleigh coefficients >= 0, h > 0 and a mass ratio >= 0"
-        << ", got " << material.density_mg_per_um3 << " mg/um^3, " << material.rayleigh_mass_per_s
-        << " 1/s, " << material.rayleigh_stiffness_s << " s, " << settings.time_step_s << " s, "
-        << settings.min_mass_ratio;
+    msg << "tet body needs density > 0, Rayleigh coefficients >= 0, h > 0, a mass ratio >= 0 "
+        << "and a damping ratio >= 0, got " << material.density_mg_per_um3 << " mg/um^3, "
+        << material.rayleigh_mass_per_s << " 1/s, " << material.rayleigh_stiffness_s << " s, "
+        << settings.time_step_s << " s, " << settings.min_mass_ratio << ", "
+        << settings.min_damping_ratio;
     throw NumericalError(msg.str());
   }
 }
@@ -132,13 +134,37 @@ TetBody::TetBody(TetMesh mesh, const Material& material, const TetBodySettings& 
         blocks_[static_cast<size_t>(pattern_.diagonal(i))].diagonal().maxCoeff();
   }
   masses_ = tet_lumped_masses(mesh_.tets, rest_, mesh_.node_count(), material.density_mg_per_um3);
+  const VecX physical = masses_;
   raised_count_ =
       apply_mass_floor(masses_, stiffness_diagonal, settings.min_mass_ratio, settings.time_step_s);
+  if (!core_nodes_.empty()) lower_mass_floor(physical, settings.min_damping_ratio);
   cholesky_.analyze(system_.matrix());
   if (compliance_mode_ == ComplianceMode::warped) {
     rest_blocks_ = blocks_;
     factorize_rest_system(settings.time_step_s);
     update_node_rotations();
+  }
+}
+
+void TetBody::lower_mass_floor(const VecX& physical, double min_damping_ratio) {
+  system_.fill(blocks_, masses_, 0.0, 1.0);  // K over the free DoFs
+  BodyModeSolver modes(system_.matrix());
+  const auto per_dof = [&](const VecX& node_masses) {
+    VecX m(dof_count());
+    for (Eigen::Index i = 0; i < node_count(); ++i)
+      if (const Eigen::Index d = dof_index(i); d >= 0) m.segment<3>(d).setConstant(node_masses[i]);
+    return m;
+  };
+  if (min_damping_ratio > 0) {
+    const BodyFloorScale s =
+        body_floor_scale(modes, per_dof(physical), per_dof(masses_), rayleigh_mass_per_s_,
+                         rayleigh_stiffness_s_, min_damping_ratio);
+    floor_scale_ = s.scale;
+    slowest_mode_ = s.mode;
+    masses_ = physical + floor_scale_ * (masses_ - physical);
+    if (floor_scale_ == 0) raised_count_ = 0;
+  } else if (const std::optional<double> lambda = modes.lowest_eigenvalue(per_dof(masses_))) {
+    slowest_mode_ = rayleigh_mode(*lambda, rayleigh_mass_per_s_, rayleigh_stiffness_s_);
   }
 }
 

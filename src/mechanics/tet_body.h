@@ -1,9 +1,10 @@
 #pragma once
 // A cell body: corotational linear-elastic P1 tetrahedra (tet_element.h), lumped mass with the
-// numerical floor (tet_mass.h), Rayleigh damping D = r_M M + r_K K, linearised implicit Euler
-// (mechanics/component.h for the system and its sign convention; paper Sect. 2.2–2.3), solved
-// with CHOLMOD. A kinematic core (tet_core.h) is prescribed each step and eliminated, so the
-// system over the free nodes is SPD with no rigid mode.
+// numerical floor (tet_mass.h) lowered until the slowest mode is overdamped (tet_slowest_mode.h),
+// Rayleigh damping D = r_M M + r_K K, linearised implicit Euler (mechanics/component.h for the
+// system and its sign convention; paper Sect. 2.2–2.3), solved with CHOLMOD. A kinematic core
+// (tet_core.h) is prescribed each step and eliminated, so the system over the free nodes is SPD
+// with no rigid mode.
 //
 // Two compliance modes (solver.compliance, docs/scene-format.md):
 // - exact: A is factorised every step; the free motion, the compliance H A⁻¹ Hᵀ and the
@@ -21,10 +22,12 @@
 //   nodes', so a few iterations suffice (6 on average in the paper's two-cell scene at 1e-10).
 //   If they have not converged in free_motion_max_iterations, A is factorised and solved
 //   directly; last_free_motion_factorized() says so.
+#include <optional>
 #include <vector>
 
 #include "geometry/tet_mesh.h"
 #include "mechanics/component.h"
+#include "mechanics/mode_damping.h"
 #include "mechanics/rest_compliance.h"
 #include "mechanics/sparse_cholesky.h"
 #include "mechanics/tet_block_pattern.h"
@@ -45,6 +48,9 @@ struct TetBodySettings {
   /// rigid modes, held only by mass).
   std::vector<Eigen::Index> core_nodes;
   ComplianceMode compliance = ComplianceMode::exact;  ///< see the file comment
+  /// The damping ratio the slowest mode (core held) is brought to by lowering the floor
+  /// (tet_slowest_mode.h); 0: the floor is kept whole. >= 0
+  double min_damping_ratio = 2.0;
 };
 
 class TetBody final : public Component {
@@ -98,6 +104,11 @@ class TetBody final : public Component {
   /// Lumped masses after the floor [mg], and how many nodes the floor raised.
   const VecX& nodal_masses() const { return masses_; }
   int mass_floor_raised_count() const { return raised_count_; }
+  /// The factor s in [0, 1] the floor excess was scaled by (tet_slowest_mode.h).
+  double mass_floor_scale() const { return floor_scale_; }
+  /// The slowest mode of the free nodes with the core held, at rest, with the masses the body
+  /// is stepped with; nothing without a core.
+  const std::optional<ModeDamping>& slowest_mode() const { return slowest_mode_; }
 
   /// Elastic forces f_el at the current positions, 3×n [pN].
   Mat3X elastic_forces() const;
@@ -133,6 +144,9 @@ class TetBody final : public Component {
   VecX mass_times(const VecX& v) const;
   VecX system_times(const VecX& dv, double alpha, double beta) const;  // (α M + β K) Δv, 3n
   VecX free_part(const VecX& full) const;                              // 3n -> dof_count()
+  // The floor scale and slowest mode (tet_slowest_mode.h), from the physical masses and the
+  // floored masses_, which it scales.
+  void lower_mass_floor(const VecX& physical, double min_damping_ratio);
   void factorize_rest_system(double h);  // warped: A₀ for time step h
   void update_node_rotations();          // warped: node_rotations_ from state_.polar
   // warped: out = Ã⁻¹ rhs = R A₀⁻¹ Rᵀ rhs over the free DoFs, column by column.
@@ -157,6 +171,8 @@ class TetBody final : public Component {
   SparseCholesky cholesky_;
   VecX masses_;
   int raised_count_ = 0;
+  double floor_scale_ = 1.0;
+  std::optional<ModeDamping> slowest_mode_;
   Vec3 rest_centroid_;
 
   Mat3X positions_, velocities_, external_forces_;

@@ -67,7 +67,9 @@ Run::Run(const Scene& scene, const RunOptions& options, int threads)
     ScopedStage stage(clock_, "geometry");
     geometry_ = build_geometry(scene);
   }
-  if (scene.effects.mechanics) sim_ = std::make_unique<Simulation>(scene, geometry_);
+  if (scene.effects.mechanics) {
+    sim_ = std::make_unique<Simulation>(scene, geometry_);
+  }
   context_ =
       std::make_unique<RunContext>(RunContext{scene, geometry_, options.output_folder, clock_});
   // The sinks write nothing when made, but can still reject the input (a PSF file that is no
@@ -193,15 +195,20 @@ nlohmann::json Run::report(bool complete, int frames_done) {
   r["stages"] = stage_report(clock_);
   nlohmann::json mesh = mesh_report(geometry_);
   if (sim_) {
+    const Relaxation relaxation = sim_->relaxation();
     for (std::size_t c = 0; c < geometry_.cells.size(); ++c) {
       mesh["cells"][c]["core_nodes"] = sim_->core_nodes(static_cast<int>(c)).size();
       mesh["cells"][c]["mass_floored_nodes"] = sim_->mass_floored_nodes(static_cast<int>(c));
+      add_mode_report(mesh["cells"][c], relaxation.body_floor_scales[c], relaxation.body_modes[c]);
     }
     for (std::size_t f = 0; f < geometry_.filopodia.size(); ++f) {
       mesh["filopodia"][f]["mass_floored_nodes"] =
           sim_->mass_floored_nodes_of_filopodium(static_cast<int>(f));
+      add_mode_report(mesh["filopodia"][f], relaxation.filopodium_floor_scales[f],
+                      relaxation.filopodium_modes[f]);
     }
     r["mechanics"] = mechanics_report(sim_->totals());
+    r["relaxation"] = relaxation_report(relaxation);
   }
   r["mesh"] = mesh;
   nlohmann::json images = images_ ? images_->images_report() : nlohmann::json::object();

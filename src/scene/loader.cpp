@@ -37,6 +37,7 @@ Scene read(std::string_view text, const std::string& display_name,
   read_effects(root, scene);
   read_scene_info(root, scene);
   read_solver(root, scene);
+  read_medium(root, scene);
   read_materials(root, scene);
   read_cells(root, scene, base_dir);
   read_obstacles(root, scene, base_dir);

@@ -94,7 +94,16 @@ struct SolverSettings {
   ComplianceMode compliance = ComplianceMode::warped;
   int threads = 0;               ///< 0 = all cores
   double min_mass_ratio = 0.01;  ///< mass floor m >= c h² K_ii; >= 0
+  /// The floor of a filopodium is lowered until its slowest mode reaches this damping ratio;
+  /// 0: kept whole. >= 0
+  double min_damping_ratio = 2.0;
   bool operator==(const SolverSettings&) const = default;
+};
+
+/// The fluid around the cells ([medium]): its drag acts on filopodia.
+struct MediumSpec {
+  double viscosity_pa_s = 1e-3;  ///< μ [Pa·s = pN·s/µm²], water; >= 0
+  bool operator==(const MediumSpec&) const = default;
 };
 
 struct Material {
@@ -282,6 +291,7 @@ struct Scene {
   SceneInfo info;
   Effects effects;
   SolverSettings solver;
+  MediumSpec medium;
   std::map<std::string, Material> materials;
   std::vector<CellSpec> cells;
   std::vector<ObstacleSpec> obstacles;
@@ -295,8 +305,9 @@ struct Scene {
 
   bool operator==(const Scene& o) const {
     return format == o.format && info == o.info && effects == o.effects && solver == o.solver &&
-           materials == o.materials && cells == o.cells && obstacles == o.obstacles &&
-           texture == o.texture && microscope == o.microscope && output == o.output;
+           medium == o.medium && materials == o.materials && cells == o.cells &&
+           obstacles == o.obstacles && texture == o.texture && microscope == o.microscope &&
+           output == o.output;
   }
 };
 

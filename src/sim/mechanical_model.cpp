@@ -12,17 +12,23 @@ MechanicalModel::MechanicalModel(const Scene& scene, const Geometry& geometry) {
     TetBodySettings settings;
     settings.time_step_s = h;
     settings.min_mass_ratio = scene.solver.min_mass_ratio;
+    settings.min_damping_ratio = scene.solver.min_damping_ratio;
     settings.compliance = scene.solver.compliance;
     settings.core_nodes = select_core_nodes(cell.mesh, spec.trajectory.core_radius_um);
     bodies_.push_back(
         std::make_unique<TetBody>(cell.mesh, scene.material(spec.material), settings));
   }
+  const BeamChainSettings chain_settings = beam_chain_settings(scene);
   for (const FilopodiumGeometry& f : geometry.filopodia) {
-    chains_.push_back(
-        std::make_unique<BeamChain>(f, scene.material(f.material), h, scene.solver.min_mass_ratio));
+    chains_.push_back(std::make_unique<BeamChain>(f, scene.material(f.material), chain_settings));
   }
   for (auto& b : bodies_) components_.push_back(b.get());
   for (auto& c : chains_) components_.push_back(c.get());
+}
+
+BeamChainSettings beam_chain_settings(const Scene& scene) {
+  return {scene.info.time_step_s, scene.solver.min_mass_ratio, scene.solver.min_damping_ratio,
+          scene.medium.viscosity_pa_s};
 }
 
 Eigen::Index MechanicalModel::dof_of(int id, int node) const {

@@ -14,6 +14,9 @@
 
 namespace filosim {
 
+/// A scene's settings for its filopodia: time step, mass floor, damping target, medium.
+BeamChainSettings beam_chain_settings(const Scene& scene);
+
 class MechanicalModel {
  public:
   MechanicalModel(const Scene& scene, const Geometry& geometry);

@@ -352,6 +352,8 @@ int Simulation::mass_floored_nodes_of_filopodium(int f) const {
   return static_cast<int>(impl_->model.chain(f).floored_node_count());
 }
 
+Relaxation Simulation::relaxation() const { return filosim::relaxation(impl_->model); }
+
 VecX Simulation::von_mises_stress(int cell_index) const {
   return impl_->model.body(cell_index).von_mises_stress();
 }

@@ -15,6 +15,7 @@
 #include "geometry/cell_geometry.h"
 #include "geometry/frame.h"
 #include "scene/scene.h"
+#include "sim/relaxation.h"
 #include "sim/step_record.h"
 
 namespace filosim {
@@ -43,6 +44,8 @@ class Simulation {
   int mass_floored_nodes(int cell_index) const;
   /// Per filopodium: how many of its nodes the floor raised.
   int mass_floored_nodes_of_filopodium(int filopodium_index) const;
+  /// How the components relax at rest (sim/relaxation.h).
+  Relaxation relaxation() const;
   /// von Mises stress per tetrahedron of a cell at the current state [Pa].
   VecX von_mises_stress(int cell_index) const;
   /// Whether any stage of the constraint layer exists (rows can occur).

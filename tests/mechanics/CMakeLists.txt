@@ -13,12 +13,14 @@ filosim_add_test_suite(mechanics
           test_tet_element.cpp
           test_tet_patch.cpp
           test_tet_relaxation.cpp
+          test_tet_slowest_mode.cpp
           test_tet_warped.cpp
           beam_test_support.cpp
           test_beam_cantilever.cpp
           test_beam_chain.cpp
           test_beam_element.cpp
           test_beam_section.cpp
+          test_beam_settling.cpp
           test_block_tridiagonal.cpp
           test_rotation.cpp
           linear_test_component.cpp

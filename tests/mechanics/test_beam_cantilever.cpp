@@ -13,6 +13,7 @@
 #include "beam_test_support.h"
 #include "mechanics/beam_chain.h"
 #include "mechanics/rotation.h"
+#include "support/elastica.h"
 
 namespace filosim {
 namespace {
@@ -23,7 +24,7 @@ constexpr double kFloor = 0.01;   // min_mass_ratio
 
 BeamChain make_chain(const test::ChainShape& shape) {
   return BeamChain(shape.positions, shape.rotations, kRadius, test::paper_filopodium_material(),
-                   kStep, kFloor);
+                   BeamChainSettings{.time_step_s = kStep, .min_mass_ratio = kFloor});
 }
 
 TEST(BeamCantilever, StubbyTipDeflectionIsTimoshenkosWithShear) {
@@ -65,38 +66,9 @@ TEST(BeamCantilever, TorsionAngleIsTLOverGJ) {
   EXPECT_LT(turn.tail<2>().norm(), 1e-6 * angle);
 }
 
-/// Tip of the inextensible, unshearable cantilever with a dead transverse tip load,
-/// α = PL²/EI, in units of L: EI θ'' = −P cos θ, θ(0) = 0, θ'(L) = 0, shot on θ'(0) by
-/// bisection (θ'(L) < 0 at θ'(0) = 0 and >= 0 at θ'(0) = α/L), RK4 in arc length.
-Eigen::Vector2d elastica_tip(double alpha) {
-  const auto shoot = [alpha](double curvature0, Eigen::Vector2d* tip) {
-    Eigen::Vector4d y(0, curvature0, 0, 0);  // θ, θ', x, y
-    const auto rhs = [alpha](const Eigen::Vector4d& y) {
-      return Eigen::Vector4d(y(1), -alpha * std::cos(y(0)), std::cos(y(0)), std::sin(y(0)));
-    };
-    const int n = 4000;
-    const double ds = 1.0 / n;
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector4d k1 = rhs(y), k2 = rhs(y + ds / 2 * k1), k3 = rhs(y + ds / 2 * k2),
-                            k4 = rhs(y + ds * k3);
-      y += ds / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-    }
-    if (tip) *tip = y.tail<2>();
-    return y(1);
-  };
-  double lo = 0.0, hi = alpha;
-  for (int i = 0; i < 80; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (shoot(mid, nullptr) < 0 ? lo : hi) = mid;
-  }
-  Eigen::Vector2d tip;
-  shoot(0.5 * (lo + hi), &tip);
-  return tip;
-}
-
 TEST(BeamCantilever, ElasticaRecoversTheClassicalTipForAlphaOne) {
   // Bisshopp & Drucker (1945): α = 1 gives a tip deflection of 0.3017 L.
-  EXPECT_NEAR(elastica_tip(1.0).y(), 0.3017, 1e-4);
+  EXPECT_NEAR(test::elastica_tip(1.0).y(), 0.3017, 1e-4);
 }
 
 TEST(BeamCantilever, LargeDeflectionMatchesTheElastica) {
@@ -111,7 +83,7 @@ TEST(BeamCantilever, LargeDeflectionMatchesTheElastica) {
     chain.set_tip_force(Vec3(0, load, 0));
     const double residual = test::solve_static_clamped(chain, 4);
     EXPECT_LT(residual, 1e-8 * load);
-    const Eigen::Vector2d expected = length * elastica_tip(alpha);
+    const Eigen::Vector2d expected = length * test::elastica_tip(alpha);
     const Vec3 tip = chain.positions().col(elements);
     const double miss = (tip.head<2>() - expected).norm();
     std::printf(

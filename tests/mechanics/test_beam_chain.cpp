@@ -21,9 +21,12 @@ constexpr double kRadius = 0.15, kSegment = 0.25;  // µm
 constexpr double kStep = 0.01;                     // s
 constexpr double kPi = std::numbers::pi;
 
+// The chain alone, as these tests take it apart: its floor whole, no medium.
+BeamChainSettings bare(double min_mass_ratio) { return {kStep, min_mass_ratio, 0.0, 0.0}; }
+
 BeamChain paper_chain(const test::ChainShape& shape, double min_mass_ratio = 0.01) {
   return BeamChain(shape.positions, shape.rotations, kRadius, test::paper_filopodium_material(),
-                   kStep, min_mass_ratio);
+                   bare(min_mass_ratio));
 }
 
 SparseRowMatrix root_rows(const BeamChain& chain) {
@@ -200,7 +203,7 @@ TEST(BeamChain, BuildsFromFilopodiumGeometry) {
   g.radius_um = kRadius;
   g.rest_positions = shape.positions;
   g.rest_rotations = shape.rotations;
-  const BeamChain chain(g, test::paper_filopodium_material(), kStep, 0.01);
+  const BeamChain chain(g, test::paper_filopodium_material(), bare(0.01));
   const BeamChain direct = paper_chain(shape);
   EXPECT_EQ(chain.node_count(), 10);
   EXPECT_EQ(chain.dof_count(), 60);

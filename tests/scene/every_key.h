@@ -36,6 +36,10 @@ contact_distance = "20 nm"
 compliance = "exact"
 threads = 2
 min_mass_ratio = 0.02
+min_damping_ratio = 3
+
+[medium]
+viscosity = "1.2 mPa*s"
 
 [materials.body]
 young = "10 kPa"

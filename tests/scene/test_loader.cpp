@@ -77,6 +77,8 @@ TEST(SceneLoader, FillsDefaultsAndAcceptsEveryVectorNotation) {
   EXPECT_DOUBLE_EQ(s.solver.contact_distance_um, 0.01);
   EXPECT_EQ(s.solver.max_iterations, 1000);
   EXPECT_DOUBLE_EQ(s.solver.min_mass_ratio, 0.01);
+  EXPECT_DOUBLE_EQ(s.solver.min_damping_ratio, 2.0);
+  EXPECT_DOUBLE_EQ(s.medium.viscosity_pa_s, 1e-3);  // water, Pa·s
   EXPECT_DOUBLE_EQ(s.texture.particles_per_um3, 1000.0);
   EXPECT_EQ(s.microscope.camera.bit_depth, 16);
   EXPECT_EQ(s.output.sequence, "01");
@@ -95,6 +97,19 @@ TEST(SceneLoader, WarnsAboutSettingsOfEffectsThatAreOff) {
             std::string::npos)
       << format_diagnostic(s.warnings[1]);
   EXPECT_NE(format_diagnostic(s.warnings[1]).find("dark-current is off"), std::string::npos);
+}
+
+TEST(SceneLoader, ReadsTheMediumAndWarnsWhenNothingMovesInIt) {
+  const Scene cp =
+      parse_scene(std::string(kMinimal) + "[medium]\nviscosity = \"1.5 cP\"\n", "m.toml", ".");
+  EXPECT_DOUBLE_EQ(cp.medium.viscosity_pa_s, 1.5e-3);
+  const Scene off = parse_scene(std::string(kMinimal) +
+                                    "[effects]\nfilopodia = false\n[medium]\nviscosity = "
+                                    "\"2 mPa*s\"\n",
+                                "m.toml", ".");
+  ASSERT_EQ(off.warnings.size(), 1u);
+  EXPECT_NE(format_diagnostic(off.warnings[0]).find("medium.viscosity"), std::string::npos)
+      << format_diagnostic(off.warnings[0]);
 }
 
 TEST(SceneLoader, MechanicsOffNeedsNoStepsOrTrajectory) {

@@ -8,6 +8,7 @@ filosim_add_test_suite(sim
           test_filopodium_contact.cpp
           test_pinned_swing.cpp
           test_roots.cpp
+          test_slender_cantilever.cpp
           test_infeasible.cpp
           test_sphere_contact.cpp
   LIBS filosim::sim filosim::geometry filosim::scene)

@@ -1,8 +1,9 @@
 // The numerical mass floor against a filopodium's response to a tip force
-// (scenes/validation/mass_floor_filopodium.toml), heavy: a study for the choice of the default
-// solver.min_mass_ratio. Prints, per floor, the overshoot of the tip deflection over its
-// settled value, the 2 % settling time and the PGS sweeps; checks that the floor changes only
-// the way there, not the settled state.
+// (scenes/validation/mass_floor_filopodium.toml), heavy: a study for the defaults of
+// solver.min_mass_ratio, solver.min_damping_ratio and [medium]. Prints, per setting, the
+// overshoot of the tip deflection over its settled value, the 2 % settling time and the PGS
+// sweeps; checks that the floor changes only the way there, not the settled state, and that
+// the defaults (the floor lowered until the slowest mode is overdamped) do not overshoot.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,9 +25,16 @@ struct Response {
   double seconds = 0;
 };
 
-Response respond(double min_mass_ratio) {
+struct Setting {
+  const char* name;
+  double min_mass_ratio, min_damping_ratio, viscosity_pa_s;
+};
+
+Response respond(const Setting& setting) {
   Scene scene = test::validation_scene("mass_floor_filopodium.toml");
-  scene.solver.min_mass_ratio = min_mass_ratio;
+  scene.solver.min_mass_ratio = setting.min_mass_ratio;
+  scene.solver.min_damping_ratio = setting.min_damping_ratio;
+  scene.medium.viscosity_pa_s = setting.viscosity_pa_s;
   test::SceneRun run(std::move(scene));
   const FilopodiumGeometry& fil = run.geometry().filopodia.at(0);
   const Mat3X rest = test::in_root_frame(fil.rest_positions, fil.rest_rotations[0]);
@@ -51,8 +59,13 @@ Response respond(double min_mass_ratio) {
 TEST(MassFloor, ChangesTheWayToTheSettledTipDeflectionNotTheDeflection) {
   const double h = test::validation_scene("mass_floor_filopodium.toml").info.time_step_s;
   std::vector<double> settled;
-  for (const double ratio : {1e-2, 1e-3, 1e-4}) {
-    const Response r = respond(ratio);
+  const Setting settings[] = {
+      {"floor whole, no medium (before)", 1e-2, 0.0, 0.0},
+      {"floor whole 1e-3, no medium", 1e-3, 0.0, 0.0},
+      {"floor whole 1e-4, no medium", 1e-4, 0.0, 0.0},
+      {"defaults: floor lowered to damping ratio 2, water", 1e-2, 2.0, 1e-3}};
+  for (const Setting& setting : settings) {
+    const Response r = respond(setting);
     const std::vector<double>& w = r.deflection_um;
     const double final = w.back();
     const double peak = *std::max_element(w.begin(), w.end());
@@ -60,18 +73,22 @@ TEST(MassFloor, ChangesTheWayToTheSettledTipDeflectionNotTheDeflection) {
     while (settle > 0 && std::abs(w[settle - 1] - final) <= 0.02 * final) --settle;
     std::size_t rise = 0;  // first step at 90 % of the settled deflection
     while (rise < w.size() && w[rise] < 0.9 * final) ++rise;
+    const double overshoot = (peak - final) / final;
     std::printf(
-        "min_mass_ratio %.0e: settled tip deflection %.4f um, peak %.4f um (overshoot "
-        "%.1f %%), 90 %% at %.2f s, within 2 %% from %.2f s; PGS sweeps mean %.1f, max "
-        "%d, unconverged %d; %.1f s\n",
-        ratio, final, peak, 100.0 * (peak - final) / final, h * (rise + 1),
+        "%s: settled tip deflection %.4f um, peak %.4f um (overshoot %.1f %%), 90 %% at %.2f s, "
+        "within 2 %% from %.2f s; PGS sweeps mean %.1f, max %d, unconverged %d; %.1f s\n",
+        setting.name, final, peak, 100.0 * overshoot, h * (rise + 1),
         h * static_cast<double>(settle + 1), r.iterations_mean, r.iterations_max, r.unconverged,
         r.seconds);
     std::printf("  deflection every 0.05 s:");
     for (std::size_t i = 4; i < w.size(); i += 5) std::printf(" %.3f", w[i]);
     std::printf("\n");
-    EXPECT_EQ(r.unconverged, 0) << ratio;
-    EXPECT_LT(std::abs(w.back() - w[w.size() - 21]), 1e-3 * final) << "not settled at " << ratio;
+    EXPECT_EQ(r.unconverged, 0) << setting.name;
+    EXPECT_LT(std::abs(w.back() - w[w.size() - 21]), 1e-3 * final)
+        << "not settled: " << setting.name;
+    if (setting.min_damping_ratio > 0) {
+      EXPECT_LT(overshoot, 0.01) << setting.name;
+    }
     settled.push_back(final);
   }
   for (double s : settled) EXPECT_NEAR(s, settled.back(), 0.01 * settled.back());

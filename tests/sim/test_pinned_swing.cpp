@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "mechanics/beam_chain.h"
+#include "sim/mechanical_model.h"
 #include "sim_fixtures.h"
 
 namespace filosim {
@@ -50,7 +51,7 @@ TEST(PinnedSwing, SwingsLikeAPendulumAndSettlesAlongTheForce) {
   const Vec3 axis = start.cross(force).normalized();
   const double length = (fil.rest_positions.rightCols<1>() - fil.rest_positions.col(0)).norm();
 
-  const BeamChain reference(fil, scene.material(fil.material), h, scene.solver.min_mass_ratio);
+  const BeamChain reference(fil, scene.material(fil.material), beam_chain_settings(scene));
   const double inertia = pivot_inertia(reference, axis);
   const double amplitude = std::acos(start.dot(force.normalized()));
   const double period =

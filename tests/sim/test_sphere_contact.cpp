@@ -90,12 +90,15 @@ TEST(SphereContact, NoInterpenetrationAndASmoothlyRisingForce) {
   EXPECT_GE(min_gap, 0.0);
   EXPECT_EQ(unconverged, 0);
   // Rising: from the first touch to the end of the approach by far more than any one step's
-  // change, which stays a tenth of the final force (rows appear and go as the patch grows).
+  // change, which stays within 15 % of the final force (rows appear and go as the patch grows,
+  // and with overdamped bodies the force follows each new patch node at once: 170 pN at most
+  // here, where the whole mass floor's inertia smoothed it to 124 pN and then rang).
   EXPECT_GT(samples[last].force_pn, 3.0 * samples[first + 10].force_pn);
-  EXPECT_LT(largest_jump, 0.1 * final_force);
-  // Held: the force settles (the damping of the approach is gone) and stays.
+  EXPECT_LT(largest_jump, 0.15 * final_force);
+  // Held: the force settles (the damping of the approach is gone) and stays, within 1 % over
+  // the last 20 steps (1.5 pN here; 35 pN with the whole floor, whose bodies rang).
   EXPECT_LT(settled_change, 0.01 * final_force);
-  EXPECT_LT(held_high - held_low, 0.06 * final_force);
+  EXPECT_LT(held_high - held_low, 0.01 * final_force);
   EXPECT_LT(final_force, samples[last].force_pn);
 }
 

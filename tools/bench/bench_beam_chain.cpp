@@ -46,7 +46,7 @@ BeamChain make_chain(int n) {
     x.col(i) = p;
     p += 0.25 * (frame * Vec3::UnitX());
   }
-  return BeamChain(x, q, 0.15, paper_material(), 0.01, 0.01);
+  return BeamChain(x, q, 0.15, paper_material(), BeamChainSettings{});
 }
 
 /// CPU seconds of this thread: the machine is shared, and wall time would count the others.

@@ -85,6 +85,26 @@ nlohmann::json mechanics_report(const MechanicsTotals& t) {
           {"body_factorizations", t.body_factorizations}};
 }
 
+nlohmann::json relaxation_report(const Relaxation& r) {
+  const auto of_class = [](const ClassRelaxation& c) {
+    return nlohmann::json{{"components", c.components},
+                          {"slowest_time_constant_s", c.slowest_time_constant_s},
+                          {"smallest_damping_ratio", c.smallest_damping_ratio},
+                          {"underdamped", c.underdamped},
+                          {"overdamped", c.underdamped == 0}};
+  };
+  return {{"bodies", of_class(r.bodies)}, {"filopodia", of_class(r.filopodia)}};
+}
+
+void add_mode_report(nlohmann::json& entry, double floor_scale,
+                     const std::optional<ModeDamping>& mode) {
+  entry["mass_floor_scale"] = floor_scale;
+  if (mode) {
+    entry["slowest_mode"] = {{"time_constant_s", mode->time_constant_s()},
+                             {"damping_ratio", mode->damping_ratio()}};
+  }
+}
+
 nlohmann::json wall_seconds_report(const StageClock& clock, double total_s) {
   double phases[5] = {0, 0, 0, 0, 0};  // geometry, mechanics, texture, optics, output
   for (const auto& [name, s] : clock.stats()) {

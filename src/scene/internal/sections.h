@@ -12,6 +12,7 @@ namespace filosim::scene_internal {
 void read_scene_info(TableReader& root, Scene& scene);
 void read_effects(TableReader& root, Scene& scene);
 void read_solver(TableReader& root, Scene& scene);
+void read_medium(TableReader& root, Scene& scene);
 void read_materials(TableReader& root, Scene& scene);
 void read_cells(TableReader& root, Scene& scene, const std::filesystem::path& base_dir);
 void read_obstacles(TableReader& root, Scene& scene, const std::filesystem::path& base_dir);

@@ -1,4 +1,4 @@
-// [scene], [effects], [solver], [materials.NAME] and [output].
+// [scene], [effects], [solver], [medium], [materials.NAME] and [output].
 #include <cctype>
 
 #include "scene/internal/checks.h"
@@ -104,6 +104,18 @@ void read_solver(TableReader& root, Scene& scene) {
   s.threads = integer_at_least(t, "threads", 0, 0);
   s.min_mass_ratio =
       positive_quantity(t, "min_mass_ratio", Dimension::dimensionless, 0.01, /*allow_zero=*/true);
+  s.min_damping_ratio = positive_quantity(t, "min_damping_ratio", Dimension::dimensionless, 2.0,
+                                          /*allow_zero=*/true);
+  t.finish();
+}
+
+void read_medium(TableReader& root, Scene& scene) {
+  TableReader t = root.table("medium");
+  scene.medium.viscosity_pa_s =
+      positive_quantity(t, "viscosity", Dimension::viscosity, 1e-3, /*allow_zero=*/true);
+  if (t.has("viscosity") && !(scene.effects.mechanics && scene.effects.filopodia)) {
+    t.warning("viscosity", "is set but there are no moving filopodia for it to act on");
+  }
   t.finish();
 }
 
