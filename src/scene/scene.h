@@ -97,6 +97,8 @@ struct SolverSettings {
   /// The floor of a filopodium is lowered until its slowest mode reaches this damping ratio;
   /// 0: kept whole. >= 0
   double min_damping_ratio = 2.0;
+  /// A node moving farther in one step stops the run as diverged [µm]; > 0
+  double max_step_motion_um = 2.0;
   bool operator==(const SolverSettings&) const = default;
 };
 

@@ -209,7 +209,8 @@ std::string write_resolved_scene(const Scene& s) {
       << "\ncontact_distance = " << q(v.contact_distance_um, Dimension::length)
       << "\ncompliance = \"" << (v.compliance == ComplianceMode::exact ? "exact" : "warped")
       << "\"\nthreads = " << v.threads << "\nmin_mass_ratio = " << num(v.min_mass_ratio)
-      << "\nmin_damping_ratio = " << num(v.min_damping_ratio) << "\n";
+      << "\nmin_damping_ratio = " << num(v.min_damping_ratio)
+      << "\nmax_step_motion = " << q(v.max_step_motion_um, Dimension::length) << "\n";
   out << "\n[medium]\nviscosity = " << q(s.medium.viscosity_pa_s, Dimension::viscosity) << "\n";
   for (const auto& [name, m] : s.materials) {
     out << "\n[materials." << str(name) << "]\nyoung = " << q(m.young_pa, Dimension::pressure)

@@ -18,6 +18,7 @@
 #include "sim/contact_reduction.h"
 #include "sim/contact_rows.h"
 #include "sim/mechanical_model.h"
+#include "sim/motion_guard.h"
 #include "sim/persisting_contacts.h"
 #include "sim/root_attachment.h"
 #include "sim/tip_force_schedule.h"
@@ -45,6 +46,7 @@ struct Simulation::Impl {
   std::unique_ptr<ProximityLayer> proximity;  // null without effects.collisions
   std::vector<RootAttachment> roots;
   ImpulseMemory memory;
+  MotionGuard guard;
   PgsSettings pgs;
   long step = 0;
   StepRecord record;
@@ -267,6 +269,7 @@ const StepRecord& Simulation::step() {
   s.record.frame = static_cast<int>((s.step + spf - 1) / spf);
   s.record.time_s = s.step * s.scene.info.time_step_s;
   s.drive();
+  s.guard.remember(s.model);
   Stopwatch clock;
   if (s.proximity) s.held = s.detect_now();
   const double detection_ms = 1e3 * clock.seconds();
@@ -279,6 +282,8 @@ const StepRecord& Simulation::step() {
   clock.restart();
   s.respond();
   s.record.ms_response = 1e3 * clock.seconds();
+  s.guard.check(s.model, s.step, s.scene.solver.max_step_motion_um,
+                [&s](int id) { return s.component_name(id); });
   s.seconds_dynamics += s.record.ms_dynamics / 1e3;
   s.seconds_detection += s.record.ms_detection / 1e3;
   s.seconds_response += s.record.ms_response / 1e3;

@@ -85,6 +85,27 @@ TEST(CliRun, ANumericalFailureExitsWithOneAndIsRecorded) {
   EXPECT_EQ(again.exit_code, 1) << again.err;
 }
 
+// A finite but far too large tip force (1e7 pN on a 20 pN scene): nothing overflows, but the
+// filopodium jumps by micrometres in one step. The motion guard stops the run there (exit 1),
+// naming the step, the filopodium and the node, and keeps the frames already written.
+TEST(CliRun, ABlownUpStepExitsWithOneNamingTheFilopodium) {
+  const fs::path dir = fresh_folder("cli-blow-up");
+  SmallScene s;
+  s.frames = 4;
+  std::string text = s.toml();
+  text.replace(text.find("\"20 pN\""), 7, "\"1e7 pN\"");
+  const fs::path scene = write_text(dir, "scene.toml", text);
+  const fs::path out = dir / "out";
+  const ProcessResult r = run_filosim({"run", scene.string(), "-o", out.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("max_step_motion"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("of cell1.fil"), std::string::npos) << r.err;
+  const nlohmann::json report = read_json(out / "run.json");
+  EXPECT_FALSE(report["complete"].get<bool>());
+  EXPECT_NE(report["error"].get<std::string>().find("step "), std::string::npos);
+  EXPECT_GE(report["frames_written"].get<int>(), 1);
+}
+
 bool is_hidden_temporary(const fs::path& p) { return p.filename().string().front() == '.'; }
 
 // Ctrl-C during a run: exit code 130, every file under its final name is complete (every TIFF
