@@ -53,7 +53,7 @@ Geometry build_geometry(const Scene& scene) {
     throw InputError(where, "solver.contact_distance must be positive");
   }
   Geometry g;
-  ClearanceWorld world(scene.solver.contact_distance_um);
+  ClearanceWorld world(scene.solver.contact_distance_um, scene.effects.collisions.self);
   int next_label = 1;
   for (std::size_t k = 0; k < scene.cells.size(); ++k) {
     CellGeometry body = build_cell_body(scene, scene.cells[k]);

@@ -45,9 +45,18 @@ std::optional<Conflict> ClearanceWorld::filopodium_conflict(int cell, const Mat3
   const double separation = std::numbers::pi * (radius + 0.5 * contact_);
   const double self = chain_self_gap(nodes, radius, separation, contact_);
   if (self < contact_) return Conflict{Conflict::With::itself, cell, 0, self};
+  // The root starts on its own body's surface: the segments that start within radius +
+  // contact_distance of it along the chain lie that close to the surface by construction
+  // (a short segment or a thick filopodium), so its own body is checked from the first segment
+  // beyond.
+  Eigen::Index beyond_root = 1;
+  for (double arc = 0.0; beyond_root < nodes.cols() - 1; ++beyond_root) {
+    arc += (nodes.col(beyond_root) - nodes.col(beyond_root - 1)).norm();
+    if (arc >= radius + contact_) break;
+  }
   for (const auto& b : bodies_) {
-    // The root segment starts on its own body's surface.
-    const Eigen::Index first = b->cell == cell ? 1 : 0;
+    if (b->cell == cell && !own_body_) continue;
+    const Eigen::Index first = b->cell == cell ? beyond_root : 0;
     const double gap = chain_surface_gap(nodes, radius, first, b->surface, contact_);
     if (gap < contact_) return Conflict{Conflict::With::body, b->cell, 0, gap};
   }

@@ -1,9 +1,10 @@
 #pragma once
 // The bodies and filopodia placed so far, and what a new one would come too close to: the
 // collision-free start (docs/scene-format.md). Gaps of at least contact_distance are kept between
-// bodies of different cells, between a filopodium and every body (its own beyond its root
-// segment), between filopodia, and within a filopodium between capsules that are far apart
-// along it.
+// bodies of different cells, between a filopodium and the bodies of other cells, between
+// filopodia, within a filopodium between capsules that are far apart along it, and, only when
+// same-cell contacts are simulated (effects.collisions has "self"), between a filopodium and its
+// own body beyond its root: without them nothing ever holds a filopodium off its own body.
 #include <memory>
 #include <optional>
 #include <vector>
@@ -26,7 +27,9 @@ struct Conflict {
 
 class ClearanceWorld {
  public:
-  explicit ClearanceWorld(double contact_distance_um) : contact_(contact_distance_um) {}
+  /// own_body: whether a filopodium is checked against its own body (effects.collisions "self").
+  ClearanceWorld(double contact_distance_um, bool own_body)
+      : contact_(contact_distance_um), own_body_(own_body) {}
 
   /// What the body of a new cell (rest mesh and its surface) would conflict with: the bodies
   /// and filopodia added so far. Containment of either body in the other counts.
@@ -53,6 +56,7 @@ class ClearanceWorld {
     double radius;
   };
   double contact_;
+  bool own_body_;
   std::vector<std::unique_ptr<Body>> bodies_;
   std::vector<Chain> chains_;
 };

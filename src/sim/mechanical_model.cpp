@@ -1,5 +1,7 @@
 #include "sim/mechanical_model.h"
 
+#include "common/error.h"
+#include "common/units.h"
 #include "mechanics/tet_core.h"
 
 namespace filosim {
@@ -15,6 +17,13 @@ MechanicalModel::MechanicalModel(const Scene& scene, const Geometry& geometry) {
     settings.min_damping_ratio = scene.solver.min_damping_ratio;
     settings.compliance = scene.solver.compliance;
     settings.core_nodes = select_core_nodes(cell.mesh, spec.trajectory.core_radius_um);
+    if (static_cast<Eigen::Index>(settings.core_nodes.size()) == cell.mesh.node_count()) {
+      throw InputError(spec.where,
+                       "the driven core (trajectory.core_radius = " +
+                           format_quantity(spec.trajectory.core_radius_um, Dimension::length) +
+                           ") takes in every node of the body: nothing is left to "
+                           "deform; give a smaller core_radius");
+    }
     bodies_.push_back(
         std::make_unique<TetBody>(cell.mesh, scene.material(spec.material), settings));
   }

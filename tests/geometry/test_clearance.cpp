@@ -59,7 +59,7 @@ TEST(Clearance, ChainCurlingOntoItself) {
 }
 
 TEST(ClearanceWorld, ContainmentAndProximityOfBodies) {
-  ClearanceWorld world(0.01);
+  ClearanceWorld world(0.01, true);
   const TetMesh big = test::kuhn_block(3, 1.0),
                 inner = test::kuhn_block(1, 0.5, Vec3(1.2, 1.2, 1.2));
   world.add_body(0, big, extract_surface(big));
@@ -78,6 +78,41 @@ TEST(ClearanceWorld, ContainmentAndProximityOfBodies) {
   ASSERT_TRUE(f.has_value());
   EXPECT_EQ(f->with, Conflict::With::filopodium);
   EXPECT_EQ(f->filopodium, 1);
+}
+
+}  // namespace
+}  // namespace filosim
+
+namespace filosim {
+namespace {
+
+// A chain leaving the face x = 3 of the block [0, 3]³ along +x from (3, 1.5, 1.5): segments of
+// 0.04 µm, thicker than long (radius 0.25 µm), then, if `back`, turning back into the block.
+Mat3X chain_off_the_face(bool back) {
+  Mat3X nodes(3, back ? 20 : 16);
+  for (Eigen::Index i = 0; i < 16; ++i) nodes.col(i) = Vec3(3.0 + 0.04 * i, 1.5, 1.5);
+  for (Eigen::Index i = 16; i < nodes.cols(); ++i)
+    nodes.col(i) = Vec3(3.6 - 0.2 * (i - 15), 2.2, 1.5);
+  return nodes;
+}
+
+TEST(ClearanceWorld, AFilopodiumIsCheckedAgainstItsOwnBodyBeyondItsRootOnlyWithSelfContacts) {
+  const TetMesh block = test::kuhn_block(3, 1.0);
+  const Surface surface = extract_surface(block);
+  ClearanceWorld with_self(0.01, true), without(0.01, false);
+  with_self.add_body(0, block, surface);
+  without.add_body(0, block, surface);
+  // The segments within radius + contact distance of the root lie on the surface by
+  // construction; they do not count.
+  EXPECT_FALSE(with_self.filopodium_conflict(0, chain_off_the_face(false), 0.25).has_value());
+  // Curling back into its own body beyond the root counts, but only where same-cell contacts
+  // are simulated.
+  const auto c = with_self.filopodium_conflict(0, chain_off_the_face(true), 0.25);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->with, Conflict::With::body);
+  EXPECT_FALSE(without.filopodium_conflict(0, chain_off_the_face(true), 0.25).has_value());
+  // Another cell's body counts either way.
+  EXPECT_TRUE(without.filopodium_conflict(1, chain_off_the_face(false), 0.25).has_value());
 }
 
 }  // namespace

@@ -217,6 +217,15 @@ TrajectorySpec read_trajectory(TableReader& cell, const BodySpec& body, bool mec
   // For meshes the default comes from the mesh (0 = not given; the geometry resolves it).
   const double fallback = body.shape == BodyShape::mesh ? 0.0 : 0.3 * body.radii_um.minCoeff();
   tr.core_radius_um = positive_quantity(t, "core_radius", Dimension::length, fallback);
+  // A core that reaches past every surface point takes in every node: nothing is left to
+  // deform (the mechanics checks the same for mesh bodies once they are built).
+  const double reach = body.radii_um.maxCoeff() + body.roughness_amplitude_um;
+  if (body.shape != BodyShape::mesh && t.has("core_radius") && tr.core_radius_um >= reach) {
+    t.error("core_radius", "the core (" + format_quantity(tr.core_radius_um, Dimension::length) +
+                               ") takes in the whole body (largest semi-axis plus roughness " +
+                               format_quantity(reach, Dimension::length) +
+                               "): the driven core must leave free nodes around it to deform");
+  }
   if (mechanics) check_shifts(t, tr, body, steps_per_frame);
   t.finish();
   return tr;

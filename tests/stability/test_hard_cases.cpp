@@ -1,0 +1,127 @@
+// Hard cases stay numerically stable (scenes/hard/): each scene runs end to end through the
+// CLI, and its exported state, not the solver's report, is audited: the run ends normally,
+// every node stays finite and within 5 µm of the domain, the deepest interpenetration between
+// cells stays below 0.05 µm, roots stay attached, the elastic energy stays finite and bounded,
+// and projected Gauss–Seidel reaches its work limit in at most 5 % of the steps (each such step
+// reported and counted). The invalid cases end with their documented error and write nothing.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/process.h"
+#include "pipeline/small_scene.h"
+#include "scene/loader.h"
+#include "support/run_outputs.h"
+
+namespace filosim::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path hard_scene(const std::string& name) {
+  return fs::path(FILOSIM_SOURCE_DIR) / "scenes" / "hard" / (name + ".toml");
+}
+
+// The largest value of steps.csv's column `name` (−∞ if any value is not finite).
+double column_max(const fs::path& steps_csv, const std::string& name) {
+  std::ifstream in(steps_csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::stringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto column = std::find(header.begin(), header.end(), name) - header.begin();
+  double largest = -INFINITY;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (long i = 0; i <= column && std::getline(row, cell, ','); ++i) {
+    }
+    const double value = std::stod(cell);
+    if (!std::isfinite(value)) return -INFINITY;
+    largest = std::max(largest, value);
+  }
+  return largest;
+}
+
+class HardCase : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(HardCase, RunsToTheEndFiniteBoundedAndWithoutInterpenetration) {
+  const std::string name = GetParam();
+  const fs::path out = fresh_folder("hard-" + name) / "out";
+  const ProcessResult r = run_filosim({"run", hard_scene(name).string(), "-o", out.string()}, 600);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream report_file(out / "run.json");
+  const nlohmann::json report = nlohmann::json::parse(report_file);
+  EXPECT_TRUE(report["complete"].get<bool>());
+  const nlohmann::json& m = report["mechanics"];
+
+  // Every node finite and near the domain, in every exported frame.
+  const Scene scene = load_scene(hard_scene(name));
+  const Vec3 low = scene.info.domain_min_um - Vec3::Constant(5.0);
+  const Vec3 high = scene.info.domain_max_um + Vec3::Constant(5.0);
+  const auto inside = [&](const Mat3X& x) {
+    return x.allFinite() && (x.colwise() - low).minCoeff() >= 0 &&
+           (-(x.colwise() - high)).minCoeff() >= 0;
+  };
+  const std::vector<int> frames = mesh_frames(out);
+  ASSERT_EQ(static_cast<int>(frames.size()), scene.info.frames);
+  for (const int f : frames) {
+    const AuditFrame frame = read_mesh_frame(out, f);
+    for (const AuditBody& b : frame.bodies) EXPECT_TRUE(inside(b.nodes)) << "frame " << f;
+    for (const AuditChain& c : frame.chains) EXPECT_TRUE(inside(c.nodes)) << "frame " << f;
+  }
+  // Interpenetration between cells, measured from the exported meshes. A cell's own
+  // filopodia against its body are held apart only with "self" contacts, which these scenes
+  // leave off.
+  double deepest = INFINITY;
+  std::string where;
+  for (const FrameAudit& frame : audit_run(out)) {
+    for (const PairSeparation& p : frame.pairs) {
+      if (p.pair_class == "self" || p.distance_um >= deepest) continue;
+      deepest = p.distance_um;
+      where = "frame " + std::to_string(frame.frame) + ", " + p.a + " / " + p.b;
+    }
+  }
+  const double energy = column_max(out / "steps.csv", "elastic_energy");
+  const long steps = m["steps"].get<long>();
+  const long at_limit = m["steps_at_max_iterations"].get<long>();
+  std::printf(
+      "%s: %ld steps; smallest gap between cells %.4f um (%s); attachment error %.2e um; PGS "
+      "sweeps mean %.1f, max %d, at the limit in %ld steps; infeasible steps %ld; largest "
+      "elastic energy %.4g pN um; %.1f s\n",
+      name.c_str(), steps, deepest, where.c_str(), m["max_attachment_error_um"].get<double>(),
+      m["pgs_iterations_mean"].get<double>(), m["pgs_iterations_max"].get<int>(), at_limit,
+      m["infeasible_steps"].get<long>(), energy, report["wall_seconds"]["total"].get<double>());
+  EXPECT_GT(deepest, -0.05) << where;
+  EXPECT_LT(m["max_attachment_error_um"].get<double>(), 1e-3);
+  EXPECT_TRUE(std::isfinite(energy));
+  EXPECT_LT(energy, 1e7);  // pN·µm: all of a 10 kPa cell squashed flat is some 10⁵
+  EXPECT_LE(at_limit, steps / 20);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, HardCase,
+                         ::testing::Values("squashed_cells", "stiff_filopodium", "large_time_step",
+                                           "crowded_ring", "parallel_filopodia", "short_segments",
+                                           "stubby_filopodium"),
+                         [](const auto& info) { return std::string(info.param); });
+
+TEST(HardCaseInput, ACoreThatTakesEveryNodeIsAClearError) {
+  const fs::path out = fresh_folder("hard-core") / "out";
+  const ProcessResult r =
+      run_filosim({"run", hard_scene("core_everywhere").string(), "-o", out.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("core_everywhere.toml:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("trajectory.core_radius"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("takes in the whole body"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace filosim::test
