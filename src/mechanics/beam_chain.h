@@ -35,8 +35,8 @@ struct BeamChainSettings {
   double time_step_s = 0.01;     ///< h the mass floor is computed for [s], > 0
   double min_mass_ratio = 0.01;  ///< floor m >= ratio h² K_ii (beam_mass.h); >= 0
   /// The damping ratio the slowest clamped mode is brought to by lowering the floor
-  /// (beam_relaxation.h); 0: the floor is kept whole.
-  double min_damping_ratio = 2.0;
+  /// (beam_relaxation.h; solver.filopodium_min_damping_ratio); 0: the floor is kept whole.
+  double min_damping_ratio = 0.0;
   double medium_viscosity_pa_s = 1e-3;  ///< the drag's μ (beam_drag.h); 0: no drag
 };
 

@@ -5,18 +5,20 @@
 // The numerical mass floor (beam_mass.h) raises each node's mass to c h² times its rest
 // stiffness diagonal, which for a chain is the axial stiffness EA/l of its segments. The
 // chain's slowest mode, bending about its root, is (L/l)³ times softer than that: a 35-segment
-// filopodium's floored bending mode has a damping ratio of about 0.3 under the paper's Rayleigh
+// filopodium's floored bending mode has a damping ratio of 0.12 under the paper's Rayleigh
 // damping, and its tip swings by ±10 % of the deflection for half a minute. So the floor is
 // lowered, as one factor s on every node's floor excess (mass and rotational inertia),
 //     M(s) = M_physical + s (M_floored − M_physical),
 // to the largest s in [0, 1] at which the slowest mode of the chain clamped at its root reaches
-// the damping ratio solver.min_damping_ratio. The damping is the scene's own: Rayleigh
-// r_M M + r_K K and the medium's drag Ξ (beam_drag.h). Lowering the floor this far keeps the
-// constraint problem conditioned: where r_K alone gives the bending mode (stiffness k) the
-// ratio ζ, its modal mass is k r_K² / 4ζ², and in A = (1 + h r_M) M + (h r_K + h²) K the rigid
-// rotation about the root, held by that mass alone, keeps 1 / (1 + 4ζ² h / r_K) of the bending
-// mode's stiffness (0.38 at ζ = 2 and the paper's h and r_K): the rows of a filopodium keep
-// compliances of one order.
+// the damping ratio solver.filopodium_min_damping_ratio. The damping is the scene's own: Rayleigh
+// r_M M + r_K K and the medium's drag Ξ (beam_drag.h). Among a filopodium's own rows this keeps
+// compliances of one order: where r_K alone gives the bending mode (stiffness k) the ratio ζ,
+// its modal mass is k r_K² / 4ζ², and in A = (1 + h r_M) M + (h r_K + h²) K the rigid rotation
+// about the root, held by that mass alone, keeps 1 / (1 + 4ζ² h / r_K) of the bending mode's
+// stiffness (0.38 at ζ = 2 and the paper's h and r_K). Against the bodies around it, it does
+// not: a light filopodium pinched between two stiff bodies makes their contact rows nearly
+// dependent, which is why the scene default keeps the floor whole (docs/architecture.md,
+// "Overdamped, always").
 #include <optional>
 #include <vector>
 

@@ -94,9 +94,11 @@ struct SolverSettings {
   ComplianceMode compliance = ComplianceMode::warped;
   int threads = 0;               ///< 0 = all cores
   double min_mass_ratio = 0.01;  ///< mass floor m >= c h² K_ii; >= 0
-  /// The floor of a filopodium is lowered until its slowest mode reaches this damping ratio;
-  /// 0: kept whole. >= 0
+  /// The floor of a body is lowered until its slowest mode reaches this damping ratio; 0: kept
+  /// whole. >= 0
   double min_damping_ratio = 2.0;
+  /// The same for filopodia; 0 (the default): kept whole (docs/scene-format.md says why). >= 0
+  double filopodium_min_damping_ratio = 0.0;
   /// A node moving farther in one step stops the run as diverged [µm]; > 0
   double max_step_motion_um = 2.0;
   bool operator==(const SolverSettings&) const = default;

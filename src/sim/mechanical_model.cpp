@@ -36,8 +36,8 @@ MechanicalModel::MechanicalModel(const Scene& scene, const Geometry& geometry) {
 }
 
 BeamChainSettings beam_chain_settings(const Scene& scene) {
-  return {scene.info.time_step_s, scene.solver.min_mass_ratio, scene.solver.min_damping_ratio,
-          scene.medium.viscosity_pa_s};
+  return {scene.info.time_step_s, scene.solver.min_mass_ratio,
+          scene.solver.filopodium_min_damping_ratio, scene.medium.viscosity_pa_s};
 }
 
 Eigen::Index MechanicalModel::dof_of(int id, int node) const {

@@ -4,7 +4,8 @@
 // mode is overdamped (docs/architecture.md, "Overdamped, always"). Filopodia: the mode of the
 // chain clamped at its root, with the masses it is stepped with (mechanics/beam_relaxation.h);
 // bodies: the mode of the free nodes with the core held (mechanics/tet_slowest_mode.h); both
-// with the mass floor lowered as far as solver.min_damping_ratio asks.
+// with the mass floor lowered as far as solver.min_damping_ratio and
+// solver.filopodium_min_damping_ratio ask.
 #include <optional>
 #include <vector>
 

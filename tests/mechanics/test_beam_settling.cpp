@@ -117,7 +117,8 @@ TEST(BeamRelaxation, TheFloorIsLoweredUntilTheSlowestModeIsOverdamped) {
 }
 
 TEST(BeamSettling, AFlippedTipForceSettlesToTheMirroredElasticaWithoutOvershoot) {
-  BeamChain chain = slender_chain(BeamChainSettings{.time_step_s = kStep});
+  BeamChain chain =
+      slender_chain(BeamChainSettings{.time_step_s = kStep, .min_damping_ratio = 2.0});
   const double alpha = 0.5;
   const double force = alpha * bending_rigidity() / (kLength * kLength);
   const double target = kLength * test::elastica_tip(alpha).y();

@@ -37,6 +37,7 @@ compliance = "exact"
 threads = 2
 min_mass_ratio = 0.02
 min_damping_ratio = 3
+filopodium_min_damping_ratio = 1.5
 max_step_motion = "1.5 um"
 
 [medium]

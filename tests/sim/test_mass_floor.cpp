@@ -1,9 +1,9 @@
 // The numerical mass floor against a filopodium's response to a tip force
 // (scenes/validation/mass_floor_filopodium.toml), heavy: a study for the defaults of
-// solver.min_mass_ratio, solver.min_damping_ratio and [medium]. Prints, per setting, the
+// solver.min_mass_ratio, the damping ratio targets and [medium]. Prints, per setting, the
 // overshoot of the tip deflection over its settled value, the 2 % settling time and the PGS
 // sweeps; checks that the floor changes only the way there, not the settled state, and that
-// the defaults (the floor lowered until the slowest mode is overdamped) do not overshoot.
+// with the floor lowered until the slowest mode is overdamped there is no overshoot.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -34,6 +34,7 @@ Response respond(const Setting& setting) {
   Scene scene = test::validation_scene("mass_floor_filopodium.toml");
   scene.solver.min_mass_ratio = setting.min_mass_ratio;
   scene.solver.min_damping_ratio = setting.min_damping_ratio;
+  scene.solver.filopodium_min_damping_ratio = setting.min_damping_ratio;
   scene.medium.viscosity_pa_s = setting.viscosity_pa_s;
   test::SceneRun run(std::move(scene));
   const FilopodiumGeometry& fil = run.geometry().filopodia.at(0);
@@ -63,7 +64,7 @@ TEST(MassFloor, ChangesTheWayToTheSettledTipDeflectionNotTheDeflection) {
       {"floor whole, no medium (before)", 1e-2, 0.0, 0.0},
       {"floor whole 1e-3, no medium", 1e-3, 0.0, 0.0},
       {"floor whole 1e-4, no medium", 1e-4, 0.0, 0.0},
-      {"defaults: floor lowered to damping ratio 2, water", 1e-2, 2.0, 1e-3}};
+      {"floor lowered to damping ratio 2, water", 1e-2, 2.0, 1e-3}};
   for (const Setting& setting : settings) {
     const Response r = respond(setting);
     const std::vector<double>& w = r.deflection_um;

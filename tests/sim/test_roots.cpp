@@ -91,12 +91,10 @@ TEST(Roots, StayOnTheBodyAndAClampedFrameTurnsWithIt) {
   EXPECT_LT(reported, 1e-4);
   // The orientation rows are met to the solver's tolerance in rad × the filopodium radius
   // (docs/architecture.md, "Response"), and their entries are the linearised rate ½ curl v, so what
-  // is left after a step is second order in the step's correction. Overdamped bodies, their
-  // floor lowered, move further in a step's free motion before the rows correct it: 1.5e-3 rad
-  // here at most (5e-4 with the whole floor), 2.3e-4 um at the filopodium's surface; hold it to
-  // 3e-4 um there, not growing over the run (the rows include the frame's violation).
+  // is left after a step is second order in the step's rotation: hold the frame to the same
+  // 1e-4 um as the position, measured at the filopodium's surface.
   for (std::size_t i : {0u, 1u}) {
-    EXPECT_LT(frame_error[i] * g.filopodia[i].radius_um, 3e-4) << i;
+    EXPECT_LT(frame_error[i] * g.filopodia[i].radius_um, 1e-4) << i;
     EXPECT_GT(body_turn[i], 1e-2) << i;  // the body really turned there
   }
   EXPECT_GT(frame_error[2], 0.1);  // a pinned root's frame is free

@@ -28,7 +28,7 @@ struct Settling {
 
 Settling settle(double alpha, double min_damping_ratio, double viscosity_pa_s) {
   Scene scene = test::validation_scene("slender_cantilever.toml");
-  scene.solver.min_damping_ratio = min_damping_ratio;
+  scene.solver.filopodium_min_damping_ratio = min_damping_ratio;
   scene.medium.viscosity_pa_s = viscosity_pa_s;
   ExplicitFilopodiumSpec& spec = scene.cells.at(0).explicit_filopodia.at(0);
   const double r = spec.radius_um;

@@ -106,6 +106,9 @@ void read_solver(TableReader& root, Scene& scene) {
       positive_quantity(t, "min_mass_ratio", Dimension::dimensionless, 0.01, /*allow_zero=*/true);
   s.min_damping_ratio = positive_quantity(t, "min_damping_ratio", Dimension::dimensionless, 2.0,
                                           /*allow_zero=*/true);
+  s.filopodium_min_damping_ratio =
+      positive_quantity(t, "filopodium_min_damping_ratio", Dimension::dimensionless, 0.0,
+                        /*allow_zero=*/true);
   s.max_step_motion_um = positive_quantity(t, "max_step_motion", Dimension::length, 2.0);
   t.finish();
 }
