@@ -63,16 +63,21 @@ TEST(CliRun, AnUnreadablePsfFileExitsWithTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
-// A tip force of 10^12 pN on a thin filopodium: the step's numbers overflow, and the run
-// stops with a runtime failure (1), recording it in run.json, instead of writing noise.
-TEST(CliRun, ANumericalFailureExitsWithOneAndIsRecorded) {
-  const fs::path dir = fresh_folder("cli-numerical");
+// The 4-frame small scene with its 20 pN tip force replaced by `force`, written into a fresh
+// folder `name`; returns the scene file.
+fs::path small_scene_with_tip_force(const std::string& name, const std::string& force) {
   SmallScene s;
   s.frames = 4;
   std::string text = s.toml();
-  text.replace(text.find("\"20 pN\""), 7, "\"1e300 pN\"");
-  const fs::path scene = write_text(dir, "scene.toml", text);
-  const fs::path out = dir / "out";
+  text.replace(text.find("\"20 pN\""), 7, "\"" + force + "\"");
+  return write_text(fresh_folder(name), "scene.toml", text);
+}
+
+// A tip force of 10^300 pN on a thin filopodium: the step's numbers overflow, and the run
+// stops with a runtime failure (1), recording it in run.json, instead of writing noise.
+TEST(CliRun, ANumericalFailureExitsWithOneAndIsRecorded) {
+  const fs::path scene = small_scene_with_tip_force("cli-numerical", "1e300 pN");
+  const fs::path out = scene.parent_path() / "out";
   const ProcessResult r = run_filosim({"run", scene.string(), "-o", out.string()});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("error"), std::string::npos) << r.err;
@@ -89,13 +94,8 @@ TEST(CliRun, ANumericalFailureExitsWithOneAndIsRecorded) {
 // filopodium jumps by micrometres in one step. The motion guard stops the run there (exit 1),
 // naming the step, the filopodium and the node, and keeps the frames already written.
 TEST(CliRun, ABlownUpStepExitsWithOneNamingTheFilopodium) {
-  const fs::path dir = fresh_folder("cli-blow-up");
-  SmallScene s;
-  s.frames = 4;
-  std::string text = s.toml();
-  text.replace(text.find("\"20 pN\""), 7, "\"1e7 pN\"");
-  const fs::path scene = write_text(dir, "scene.toml", text);
-  const fs::path out = dir / "out";
+  const fs::path scene = small_scene_with_tip_force("cli-blow-up", "1e7 pN");
+  const fs::path out = scene.parent_path() / "out";
   const ProcessResult r = run_filosim({"run", scene.string(), "-o", out.string()});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("max_step_motion"), std::string::npos) << r.err;
