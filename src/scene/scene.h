@@ -83,6 +83,8 @@ struct Effects {
 enum class Engine { fem, rigid };
 /// How the constraint layer gets a body's compliance (mechanics/tet_body.h).
 enum class ComplianceMode { exact, warped };
+/// What a run does after a step whose constraints cannot all be met (solver.on_infeasible).
+enum class InfeasiblePolicy { continue_run, stop };
 
 struct SolverSettings {
   Engine engine = Engine::fem;
@@ -101,6 +103,7 @@ struct SolverSettings {
   double filopodium_min_damping_ratio = 0.0;
   /// A node moving farther in one step stops the run as diverged [µm]; > 0
   double max_step_motion_um = 2.0;
+  InfeasiblePolicy on_infeasible = InfeasiblePolicy::continue_run;
   bool operator==(const SolverSettings&) const = default;
 };
 

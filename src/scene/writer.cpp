@@ -211,7 +211,9 @@ std::string write_resolved_scene(const Scene& s) {
       << "\"\nthreads = " << v.threads << "\nmin_mass_ratio = " << num(v.min_mass_ratio)
       << "\nmin_damping_ratio = " << num(v.min_damping_ratio)
       << "\nfilopodium_min_damping_ratio = " << num(v.filopodium_min_damping_ratio)
-      << "\nmax_step_motion = " << q(v.max_step_motion_um, Dimension::length) << "\n";
+      << "\nmax_step_motion = " << q(v.max_step_motion_um, Dimension::length)
+      << "\non_infeasible = \"" << (v.on_infeasible == InfeasiblePolicy::stop ? "stop" : "continue")
+      << "\"\n";
   out << "\n[medium]\nviscosity = " << q(s.medium.viscosity_pa_s, Dimension::viscosity) << "\n";
   for (const auto& [name, m] : s.materials) {
     out << "\n[materials." << str(name) << "]\nyoung = " << q(m.young_pa, Dimension::pressure)

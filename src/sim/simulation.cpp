@@ -178,6 +178,12 @@ void Simulation::Impl::respond() {
       involved.push_back(c.b.component);
     }
     record.infeasible_cells = cells_of(involved);
+    if (scene.solver.on_infeasible == InfeasiblePolicy::stop) {
+      throw NumericalError("step " + std::to_string(step) +
+                           ": the constraints cannot all be met (" + record.infeasible_cells +
+                           "): cores driven into each other or a filopodium trapped, and "
+                           "solver.on_infeasible = \"stop\"");
+    }
     if (!warned_infeasible) {
       log_warning("step " + std::to_string(step) + ": the constraints cannot all be met (" +
                   record.infeasible_cells +

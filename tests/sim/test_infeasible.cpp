@@ -12,6 +12,7 @@
 #include <initializer_list>
 #include <string>
 
+#include "common/error.h"
 #include "sim_fixtures.h"
 
 namespace filosim {
@@ -83,6 +84,24 @@ TEST(Infeasible, CoresDrivenIntoEachOtherAreReportedNamingBothCells) {
                run.scene().solver.contact_distance_um;
       },
       {"cell 1", "cell 2", "left", "right"}, 3, 20);
+}
+
+TEST(Infeasible, WithOnInfeasibleStopTheFirstSuchStepEndsTheRunNamingTheCells) {
+  Scene scene = test::validation_scene("cores_into_each_other.toml");
+  scene.solver.on_infeasible = InfeasiblePolicy::stop;
+  test::SceneRun run(std::move(scene));
+  long steps = 0;
+  try {
+    for (; steps < total_steps(run.scene()); ++steps) run.sim().step();
+    ADD_FAILURE() << "no step stopped the run";
+  } catch (const NumericalError& e) {
+    const std::string message = e.what();
+    std::printf("stopped after %ld steps: %s\n", steps, message.c_str());
+    EXPECT_NE(message.find("cell 1"), std::string::npos) << message;
+    EXPECT_NE(message.find("cell 2"), std::string::npos) << message;
+    EXPECT_NE(message.find("on_infeasible"), std::string::npos) << message;
+    EXPECT_GE(steps, 3);  // the steps with room ran
+  }
 }
 
 }  // namespace

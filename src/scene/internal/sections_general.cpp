@@ -109,6 +109,9 @@ void read_solver(TableReader& root, Scene& scene) {
   s.filopodium_min_damping_ratio =
       positive_quantity(t, "filopodium_min_damping_ratio", Dimension::dimensionless, 0.0,
                         /*allow_zero=*/true);
+  if (auto policy = t.choice("on_infeasible", {"continue", "stop"})) {
+    s.on_infeasible = *policy == "stop" ? InfeasiblePolicy::stop : InfeasiblePolicy::continue_run;
+  }
   s.max_step_motion_um = positive_quantity(t, "max_step_motion", Dimension::length, 2.0);
   t.finish();
 }
