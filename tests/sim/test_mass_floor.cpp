@@ -60,11 +60,10 @@ Response respond(const Setting& setting) {
 TEST(MassFloor, ChangesTheWayToTheSettledTipDeflectionNotTheDeflection) {
   const double h = test::validation_scene("mass_floor_filopodium.toml").info.time_step_s;
   std::vector<double> settled;
-  const Setting settings[] = {
-      {"floor whole, no medium (before)", 1e-2, 0.0, 0.0},
-      {"floor whole 1e-3, no medium", 1e-3, 0.0, 0.0},
-      {"floor whole 1e-4, no medium", 1e-4, 0.0, 0.0},
-      {"floor lowered to damping ratio 2, water", 1e-2, 2.0, 1e-3}};
+  const Setting settings[] = {{"floor whole, no medium (before)", 1e-2, 0.0, 0.0},
+                              {"floor whole 1e-3, no medium", 1e-3, 0.0, 0.0},
+                              {"floor whole 1e-4, no medium", 1e-4, 0.0, 0.0},
+                              {"floor lowered to damping ratio 2, water", 1e-2, 2.0, 1e-3}};
   for (const Setting& setting : settings) {
     const Response r = respond(setting);
     const std::vector<double>& w = r.deflection_um;
