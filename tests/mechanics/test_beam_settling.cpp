@@ -71,6 +71,29 @@ TEST(BeamDrag, ResistiveForceTheoryOnRigidMotions) {
   EXPECT_GT(slender_rod_drag(mu, 0.2, 0.15).along, 0.0);
 }
 
+TEST(BeamDrag, IsImplicitInTheFreeMotion) {
+  // A straight chain sliding along its axis: K v = 0, and node i (mass m_i, length share ℓ_i)
+  // meets ξ∥ ℓ_i, so ((1 + h r_M) m_i + h ξ∥ ℓ_i) Δv = −h (r_M m_i + ξ∥ ℓ_i) v, i.e.
+  // v ← m_i v / ((1 + h r_M) m_i + h ξ∥ ℓ_i). With the floor whole m_i and ℓ_i are in the same
+  // ratio at every node, so the new velocity is rigid again and K Δv = 0 holds. A viscosity of
+  // 1 Pa·s makes the drag a few per cent of the inertia.
+  BeamChain chain = slender_chain({kStep, 0.01, 0.0, 1.0});
+  Matrix6X v = Matrix6X::Zero(6, chain.node_count());
+  v.row(0).setConstant(0.5);  // µm/s along the chain (world x)
+  chain.set_state(chain.positions(), chain.rotations(), v);
+  ASSERT_EQ(chain.free_motion(kStep), StepStatus::ok);
+  const double rm = test::paper_filopodium_material().rayleigh_mass_per_s;
+  const double l = kLength / kSegments;
+  for (Eigen::Index i = 0; i < chain.node_count(); ++i) {
+    const double share = (i == 0 || i + 1 == chain.node_count()) ? l / 2 : l;
+    const double m = chain.node_mass(i).mass_mg;
+    const double expected = 0.5 * m / ((1 + kStep * rm) * m + kStep * chain.drag().along * share);
+    EXPECT_NEAR(chain.velocities()(0, i), expected, 1e-10 * expected) << i;
+    EXPECT_NEAR(chain.velocities().col(i).tail<5>().norm(), 0.0, 1e-10) << i;
+  }
+  EXPECT_LT(chain.velocities()(0, 5), 0.99 * 0.5 / (1 + kStep * rm));  // the drag is felt
+}
+
 TEST(BeamRelaxation, SlowestClampedModeIsTheCantileversFirstBendingMode) {
   // Physical masses (no floor): ω₁² = 1.8751⁴ EI / (μ L⁴), μ = ρ π r²; the Timoshenko chain
   // (L/r = 58, rotary inertia and shear included, lumped masses) within 1 %.
