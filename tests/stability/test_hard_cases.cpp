@@ -109,7 +109,7 @@ TEST_P(HardCase, RunsToTheEndFiniteBoundedAndWithoutInterpenetration) {
 INSTANTIATE_TEST_SUITE_P(Scenes, HardCase,
                          ::testing::Values("squashed_cells", "stiff_filopodium", "large_time_step",
                                            "crowded_ring", "parallel_filopodia", "short_segments",
-                                           "stubby_filopodium"),
+                                           "stubby_filopodium", "sliver_mesh"),
                          [](const auto& info) { return std::string(info.param); });
 
 TEST(HardCaseInput, ACoreThatTakesEveryNodeIsAClearError) {
