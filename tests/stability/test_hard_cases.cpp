@@ -1,9 +1,10 @@
 // Hard cases stay numerically stable (scenes/hard/): each scene runs end to end through the
 // CLI, and its exported state, not the solver's report, is audited: the run ends normally,
-// every node stays finite and within 5 µm of the domain, the deepest interpenetration between
-// cells stays below 0.05 µm, roots stay attached, the elastic energy stays finite and bounded,
-// and projected Gauss–Seidel reaches its work limit in at most 5 % of the steps (each such step
-// reported and counted). The invalid cases end with their documented error and write nothing.
+// every node stays finite and within 5 µm of the domain, the deepest interpenetration (between
+// cells, and within one where "self" contacts are on) stays below 0.05 µm, roots stay attached, the
+// elastic energy stays finite and bounded, and projected Gauss–Seidel reaches its work limit in at
+// most 5 % of the steps (each such step reported and counted). The invalid cases end with their
+// documented error and write nothing.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -77,14 +78,15 @@ TEST_P(HardCase, RunsToTheEndFiniteBoundedAndWithoutInterpenetration) {
     for (const AuditBody& b : frame.bodies) EXPECT_TRUE(inside(b.nodes)) << "frame " << f;
     for (const AuditChain& c : frame.chains) EXPECT_TRUE(inside(c.nodes)) << "frame " << f;
   }
-  // Interpenetration between cells, measured from the exported meshes. A cell's own
-  // filopodia against its body are held apart only with "self" contacts, which these scenes
-  // leave off.
+  // Interpenetration, measured from the exported meshes: between cells, and within a cell
+  // (a filopodium against its own body beyond the root) where the scene simulates "self"
+  // contacts; without them nothing holds the two apart.
   double deepest = INFINITY;
   std::string where;
   for (const FrameAudit& frame : audit_run(out)) {
     for (const PairSeparation& p : frame.pairs) {
-      if (p.pair_class == "self" || p.distance_um >= deepest) continue;
+      if (p.pair_class == "self" && !scene.effects.collisions.self) continue;
+      if (p.distance_um >= deepest) continue;
       deepest = p.distance_um;
       where = "frame " + std::to_string(frame.frame) + ", " + p.a + " / " + p.b;
     }
@@ -93,7 +95,7 @@ TEST_P(HardCase, RunsToTheEndFiniteBoundedAndWithoutInterpenetration) {
   const long steps = m["steps"].get<long>();
   const long at_limit = m["steps_at_max_iterations"].get<long>();
   std::printf(
-      "%s: %ld steps; smallest gap between cells %.4f um (%s); attachment error %.2e um; PGS "
+      "%s: %ld steps; smallest gap %.4f um (%s); attachment error %.2e um; PGS "
       "sweeps mean %.1f, max %d, at the limit in %ld steps; infeasible steps %ld; largest "
       "elastic energy %.4g pN um; %.1f s\n",
       name.c_str(), steps, deepest, where.c_str(), m["max_attachment_error_um"].get<double>(),
@@ -109,7 +111,8 @@ TEST_P(HardCase, RunsToTheEndFiniteBoundedAndWithoutInterpenetration) {
 INSTANTIATE_TEST_SUITE_P(Scenes, HardCase,
                          ::testing::Values("squashed_cells", "stiff_filopodium", "large_time_step",
                                            "crowded_ring", "parallel_filopodia", "short_segments",
-                                           "stubby_filopodium", "sliver_mesh"),
+                                           "stubby_filopodium", "sliver_mesh",
+                                           "pinned_self_contact"),
                          [](const auto& info) { return std::string(info.param); });
 
 TEST(HardCaseInput, ACoreThatTakesEveryNodeIsAClearError) {
