@@ -130,12 +130,11 @@ StepStatus BeamChain::free_motion(double h) {
   Matrix6X b = loads_ + forces;
   Eigen::Map<VecX>(b.data(), 6 * n) -= (rk + h) * stiffness.multiply(v);
   const double stiffness_factor = h * rk + h * h;
-  const std::vector<Mat6> drag = beam_drag_blocks(positions_, drag_);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Mat6 m = mass_block(i);
-    b.col(i) -= (rm * m + drag[i]) * velocities_.col(i);
-    system_.diagonal(i) =
-        (1.0 + h * rm) * m + h * drag[i] + stiffness_factor * stiffness.diagonal(i);
+    const Mat6 drag = beam_drag_block(positions_, i, drag_);
+    b.col(i) -= (rm * m + drag) * velocities_.col(i);
+    system_.diagonal(i) = (1.0 + h * rm) * m + h * drag + stiffness_factor * stiffness.diagonal(i);
     if (i + 1 < n) system_.lower(i) = stiffness_factor * stiffness.lower(i);
   }
   b *= h;

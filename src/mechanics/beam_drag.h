@@ -33,12 +33,15 @@ struct SlenderRodDrag {
 /// viscosity_pa_s >= 0 (0: no drag), length_um > 0, radius_um > 0.
 SlenderRodDrag slender_rod_drag(double viscosity_pa_s, double length_um, double radius_um);
 
-/// The drag matrix Ξ of a chain at node positions x (3×n, n >= 2), as one 6×6 block per node
-/// in world axes: node i stands for the length ℓ_i, half of each segment it ends, along its
+/// Node i's 6×6 block of the drag matrix Ξ of a chain at node positions x (3×n, n >= 2), in
+/// world axes: node i stands for the length ℓ_i, half of each segment it ends, along its
 /// tangent t_i (the mean direction of those segments), and gets
 ///     translation  ℓ_i (ξ∥ t tᵀ + ξ⊥ (I − t tᵀ)),
 ///     rotation     ℓ_i ξ_s t tᵀ + ξ⊥ ℓ_i³/12 (I − t tᵀ)
-/// (a stretch of length ℓ_i turning across its axis about its middle). Symmetric PSD.
+/// (a stretch of length ℓ_i turning across its axis about its middle). Symmetric PSD; Ξ is
+/// block diagonal.
+Mat6 beam_drag_block(const Mat3X& positions, Eigen::Index i, const SlenderRodDrag& drag);
+/// All n blocks.
 std::vector<Mat6> beam_drag_blocks(const Mat3X& positions, const SlenderRodDrag& drag);
 
 }  // namespace filosim

@@ -48,12 +48,8 @@ std::optional<ModeDamping> slowest_clamped_mode(const ChainDynamics& chain) {
     eigenvalue = Eigen::Map<const VecX>(x.data(), x.size()).dot(kx.col(0));
     if (std::abs(eigenvalue - previous) <= 1e-12 * eigenvalue) break;
   }
-  ModeDamping mode;
-  mode.mass = 1.0;
-  mode.stiffness = eigenvalue;
-  mode.damping = chain.rayleigh_mass_per_s + chain.rayleigh_stiffness_s * eigenvalue +
-                 dot(x, block_times(chain.drag, x));
-  return mode;
+  return rayleigh_mode(eigenvalue, chain.rayleigh_mass_per_s, chain.rayleigh_stiffness_s,
+                       dot(x, block_times(chain.drag, x)));
 }
 
 FloorScale overdamping_floor_scale(ChainDynamics chain, const std::vector<Mat6>& physical,

@@ -20,4 +20,9 @@ double ModeDamping::time_constant_s() const {
   return 2 * mass / damping;
 }
 
+ModeDamping rayleigh_mode(double eigenvalue, double rayleigh_mass_per_s,
+                          double rayleigh_stiffness_s, double other_damping) {
+  return {1.0, rayleigh_mass_per_s + rayleigh_stiffness_s * eigenvalue + other_damping, eigenvalue};
+}
+
 }  // namespace filosim

@@ -20,4 +20,9 @@ struct ModeDamping {
   double time_constant_s() const;
 };
 
+/// The mode of M-normalised eigenvalue λ = ω² under Rayleigh damping, plus any other modal
+/// damping (a drag's φᵀΞφ): m = 1, k = λ, c = r_M + r_K λ + other_damping.
+ModeDamping rayleigh_mode(double eigenvalue, double rayleigh_mass_per_s,
+                          double rayleigh_stiffness_s, double other_damping = 0.0);
+
 }  // namespace filosim

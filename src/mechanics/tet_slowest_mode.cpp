@@ -45,15 +45,6 @@ std::optional<double> BodyModeSolver::lowest_eigenvalue(const VecX& dof_masses) 
   return lowest;
 }
 
-ModeDamping rayleigh_mode(double eigenvalue, double rayleigh_mass_per_s,
-                          double rayleigh_stiffness_s) {
-  ModeDamping mode;
-  mode.mass = 1.0;
-  mode.stiffness = eigenvalue;
-  mode.damping = rayleigh_mass_per_s + rayleigh_stiffness_s * eigenvalue;
-  return mode;
-}
-
 BodyFloorScale body_floor_scale(BodyModeSolver& solver, const VecX& physical, const VecX& floored,
                                 double rayleigh_mass_per_s, double rayleigh_stiffness_s,
                                 double min_damping_ratio) {

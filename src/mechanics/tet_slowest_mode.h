@@ -37,10 +37,6 @@ class BodyModeSolver {
   bool ok_ = false;
 };
 
-/// The mode of M-normalised eigenvalue λ under Rayleigh damping: m = 1, k = λ, c = r_M + r_K λ.
-ModeDamping rayleigh_mode(double eigenvalue, double rayleigh_mass_per_s,
-                          double rayleigh_stiffness_s);
-
 struct BodyFloorScale {
   double scale = 1.0;
   std::optional<ModeDamping> mode;  ///< the slowest mode with m(s)
