@@ -126,5 +126,28 @@ TEST(HardCaseInput, ACoreThatTakesEveryNodeIsAClearError) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The same for a mesh body, whose extent the loader does not know: the error comes once the
+// body is built, still before anything is written.
+TEST(HardCaseInput, AMeshBodysCoreThatTakesEveryNodeIsAClearError) {
+  const fs::path dir = fresh_folder("hard-mesh-core");
+  std::ifstream base(hard_scene("sliver_mesh"));
+  std::stringstream text;
+  text << base.rdbuf();
+  std::string scene = text.str();
+  const std::string file = "file = \"sliver_ball.vtu\"";
+  scene.replace(
+      scene.find(file), file.size(),
+      "file = \"" + (hard_scene("sliver_mesh").parent_path() / "sliver_ball.vtu").string() + "\"");
+  const std::string waypoints = "trajectory = { waypoints = [ { frame = 20, position = [\"4.2 um\"";
+  scene.replace(scene.find(waypoints), 14, "trajectory = { core_radius = \"5 um\", ");
+  const fs::path out = dir / "out";
+  const ProcessResult r =
+      run_filosim({"run", write_text(dir, "scene.toml", scene).string(), "-o", out.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("takes in every node"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cell[1]"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace filosim::test
