@@ -19,6 +19,8 @@ filosim_add_module(render
     psf_file.cpp
     psf_gaussian.cpp
     psf_support.cpp
+    separable_blur.cpp
+    separable_kernel.cpp
     snr.cpp
     texture.cpp
     texture_density.cpp

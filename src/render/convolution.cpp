@@ -179,11 +179,18 @@ void FftConvolver::store_volume(Volume& volume) const {
   });
 }
 
-void FftConvolver::convolve(Volume& volume) {
-  if (volume.dims() != volume_dims_) {
+void FftConvolver::convolve(Volume& volume) { convolve(volume, volume); }
+
+void FftConvolver::convolve(const Volume& in, Volume& out) {
+  if (in.dims() != volume_dims_) {
     throw std::invalid_argument("FftConvolver::convolve: volume dims differ from the planned ones");
   }
-  load_volume(volume);
+  load_volume(in);
+  if (&out != &in) {
+    if (out.dims() != in.dims()) out = Volume(in.dims());
+    out.set_voxel_size_um(in.voxel_size_um());
+    out.set_origin_um(in.origin_um());
+  }
   fftwf_execute(plans_->forward);
   // Written out: std::complex's operator* goes through __mulsc3 (C99 Annex G inf/NaN rules),
   // several times slower, and a spectrum of finite values needs none of that.
@@ -198,7 +205,7 @@ void FftConvolver::convolve(Volume& volume) {
     }
   });
   fftwf_execute(plans_->backward);
-  store_volume(volume);
+  store_volume(out);
 }
 
 }  // namespace filosim

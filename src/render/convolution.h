@@ -37,6 +37,8 @@ class FftConvolver {
   /// volume ← volume ⊛ kernel: out(x) = Σ_m in(x − (m − c)) kernel(m), with in = 0 outside
   /// the volume and c the kernel's centre. volume.dims() must be the planned dims.
   void convolve(Volume& volume);
+  /// The same from `in` into `out` (given in's grid; storage reused when it has in's dims).
+  void convolve(const Volume& in, Volume& out);
 
   const Vec3i& volume_dims() const { return volume_dims_; }
   /// The FFT box (what one transform costs is set by this size).

@@ -14,6 +14,8 @@ filosim_add_test_suite(render
     test_phantom.cpp
     test_psf.cpp
     test_psf_file.cpp
+    test_separable_blur.cpp
+    test_separable_kernel.cpp
     test_snr.cpp
     test_voxel_integration.cpp
   LIBS filosim::render filosim::io filosim_render_fixtures ext::tbb)

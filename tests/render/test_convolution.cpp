@@ -7,6 +7,7 @@
 #include <tbb/global_control.h>
 
 #include "common/random.h"
+#include "direct_convolution.h"
 #include "render/convolution.h"
 
 namespace filosim {
@@ -18,33 +19,7 @@ Volume random_volume(const Vec3i& dims, RandomStream rng) {
   return v;
 }
 
-// out(x) = Σ_m in(x − (m − c)) kernel(m), zero outside: the definition, term by term.
-Volume direct_convolution(const Volume& in, const Volume& kernel) {
-  const Vec3i c = kernel.dims() / 2;
-  Volume out(in.dims());
-  for (int k = 0; k < in.nz(); ++k) {
-    for (int j = 0; j < in.ny(); ++j) {
-      for (int i = 0; i < in.nx(); ++i) {
-        double sum = 0.0;
-        for (int mk = 0; mk < kernel.nz(); ++mk) {
-          const int z = k - (mk - c.z());
-          if (z < 0 || z >= in.nz()) continue;
-          for (int mj = 0; mj < kernel.ny(); ++mj) {
-            const int y = j - (mj - c.y());
-            if (y < 0 || y >= in.ny()) continue;
-            for (int mi = 0; mi < kernel.nx(); ++mi) {
-              const int x = i - (mi - c.x());
-              if (x < 0 || x >= in.nx()) continue;
-              sum += static_cast<double>(in(x, y, z)) * kernel(mi, mj, mk);
-            }
-          }
-        }
-        out(i, j, k) = static_cast<float>(sum);
-      }
-    }
-  }
-  return out;
-}
+using test::direct_convolution;
 
 double max_abs(const Volume& v) {
   double m = 0.0;

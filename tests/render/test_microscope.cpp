@@ -2,6 +2,7 @@
 // phantoms, and reproducibility of whole frames (seed, threads).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -9,6 +10,7 @@
 
 #include "common/error.h"
 #include "render/microscope.h"
+#include "render/separable_kernel.h"
 
 namespace filosim {
 namespace {
@@ -127,6 +129,71 @@ TEST(Microscope, SameSeedIdenticalFramesAndIndependentOfThreads) {
   EXPECT_EQ(std::memcmp(a.data(), b.data(), bytes), 0);
   EXPECT_EQ(std::memcmp(b.data(), c.data(), bytes), 0);
   EXPECT_NE(std::memcmp(a.data(), d.data(), bytes), 0);
+}
+
+TEST(Microscope, AGaussianPsfBlursBySeparablePassesAndOtherPsfsByFft) {
+  OpticsEffects optics;
+  optics.blur = true;
+  const MicroscopeSpec gaussian = small_microscope();
+  const Microscope separable(gaussian, optics, Vec3::Zero(), RandomStream(1));
+  EXPECT_NE(separable.separable_blur(), nullptr);
+  EXPECT_EQ(separable.convolver(), nullptr);
+  EXPECT_EQ(separable.separable_blur()->z_block(), 4);
+  EXPECT_EQ(stage_names(separable)[0], "optics.blur");
+  const Microscope forced(gaussian, optics, Vec3::Zero(), RandomStream(1), nullptr,
+                          BlurMethod::fft);
+  EXPECT_EQ(forced.separable_blur(), nullptr);
+  EXPECT_NE(forced.convolver(), nullptr);
+  MicroscopeSpec born_wolf = small_microscope();
+  born_wolf.psf.model = PsfModel::born_wolf;
+  const Microscope fft(born_wolf, optics, Vec3::Zero(), RandomStream(1));
+  EXPECT_EQ(fft.separable_blur(), nullptr);
+  EXPECT_NE(fft.convolver(), nullptr);
+  // A Gaussian so wide (NA 0.1, no oversampling: 1 µm laterally on 0.126 µm voxels) that the
+  // passes would cost more than the FFT.
+  MicroscopeSpec wide = small_microscope();
+  wide.oversampling = Vec3i(1, 1, 1);
+  wide.psf.numerical_aperture = 0.1;
+  wide.psf.confocal = false;
+  const Microscope wide_fft(wide, optics, Vec3::Zero(), RandomStream(1));
+  const auto factors = separate_kernel(*wide_fft.psf());
+  ASSERT_TRUE(factors.has_value());
+  EXPECT_GT(SeparableBlur::taps_per_voxel(*factors, 1), SeparableBlur::kFftCheaperAboveTaps);
+  EXPECT_EQ(wide_fft.separable_blur(), nullptr);
+  EXPECT_NE(wide_fft.convolver(), nullptr);
+}
+
+TEST(Microscope, SeparableSignalEqualsTheFftSignal) {
+  // The fused path (axial blur and sum, lateral blur, illumination, lateral sum) against the
+  // FFT path on the phantom grid (blur, illumination, sum of whole blocks): the same signal up
+  // to float rounding, with and without illumination, for z oversampling 1 and more.
+  for (const Vec3i& oversampling : {Vec3i(2, 2, 4), Vec3i(1, 1, 1), Vec3i(3, 2, 2)}) {
+    for (bool illumination : {false, true}) {
+      MicroscopeSpec spec = small_microscope();
+      spec.oversampling = oversampling;
+      spec.illumination_falloff = 0.4;
+      OpticsEffects optics;
+      optics.blur = true;
+      optics.illumination = illumination;
+      Microscope separable(spec, optics, Vec3::Zero(), RandomStream(1));
+      Microscope fft(spec, optics, Vec3::Zero(), RandomStream(1), nullptr, BlurMethod::fft);
+      ASSERT_NE(separable.separable_blur(), nullptr);
+      const Volume phantom = textured_phantom(fft);
+      const Volume a = separable.signal(phantom);
+      const Volume b = fft.signal(phantom);
+      ASSERT_TRUE(a.same_grid(b));
+      double worst = 0.0, scale = 0.0;
+      for (std::size_t n = 0; n < a.size(); ++n) {
+        worst = std::max(worst, std::abs(double(a[n]) - double(b[n])));
+        scale = std::max(scale, std::abs(double(b[n])));
+      }
+      EXPECT_LT(worst / scale, 1e-5) << oversampling.transpose() << " " << illumination;
+      // Against a flat field the illumination is a 40 % fall-off in the corners: seen here.
+      if (illumination) {
+        EXPECT_LT(a(0, 0, 2), 0.7 * a(20, 16, 2)) << oversampling.transpose();
+      }
+    }
+  }
 }
 
 TEST(Microscope, RejectsAMissingVoxelSize) {

@@ -35,7 +35,6 @@ ImageSink::ImageSink(const RunContext& c) : context_(c) {
       measured_psf_ = read_measured_psf(s.microscope.psf);
     }
     microscope_ = std::make_unique<Microscope>(s, measured_psf_ ? &*measured_psf_ : nullptr);
-    scratch_ = microscope_->make_phantom();
   }
 }
 
@@ -54,8 +53,7 @@ void ImageSink::consume(const Frame& frame, const VolumeU16* cell_mask) {
                      phantom.values(), phantom_info);
   }
   if (!microscope_) return;
-  std::copy(phantom.values().begin(), phantom.values().end(), scratch_.data());
-  microscope_->image(scratch_, static_cast<std::uint64_t>(frame.index), grey_);
+  microscope_->image(phantom, static_cast<std::uint64_t>(frame.index), grey_);
   if (frame.index == 0) {
     // The CTC's SNR needs the cell masks: made here when the labels are not written.
     if (cell_mask != nullptr) {

@@ -39,7 +39,6 @@ class ImageSink {
   std::unique_ptr<PhantomRenderer> renderer_;
   std::unique_ptr<Microscope> microscope_;
   std::optional<Volume> measured_psf_;
-  Volume scratch_;  // the microscope blurs in place: the renderer keeps its own phantom
   VolumeU16 grey_;
   std::map<int, VolumeU16> kept_;
   std::optional<double> snr_frame0_;
