@@ -55,17 +55,6 @@ void RandomStream::refill() {
   ++block_;
 }
 
-std::uint64_t RandomStream::next_u64() {
-  if (buffered_ == 0) refill();
-  return buffer_[4 - buffered_--];
-}
-
-double RandomStream::uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
-
-double RandomStream::uniform_open() {
-  return (static_cast<double>(next_u64() >> 11) + 0.5) * 0x1.0p-53;
-}
-
 double RandomStream::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
 std::int64_t RandomStream::uniform_int(std::int64_t lo, std::int64_t hi) {
@@ -84,11 +73,12 @@ std::int64_t RandomStream::uniform_int(std::int64_t lo, std::int64_t hi) {
 double RandomStream::normal() {
   if (has_spare_normal_) {
     has_spare_normal_ = false;
-    return spare_normal_;
+    return spare_radius_ * std::sin(spare_angle_);
   }
   const double r = std::sqrt(-2.0 * std::log(uniform_open()));
   const double phi = 2.0 * std::numbers::pi * uniform();
-  spare_normal_ = r * std::sin(phi);
+  spare_radius_ = r;
+  spare_angle_ = phi;
   has_spare_normal_ = true;
   return r * std::cos(phi);
 }
@@ -96,17 +86,7 @@ double RandomStream::normal() {
 std::int64_t RandomStream::poisson(double mean) {
   assert(mean >= 0.0 && std::isfinite(mean));
   if (mean <= 0.0) return 0;
-  if (mean < 10.0) {
-    // Knuth: count uniforms until their product drops below exp(-mean).
-    const double limit = std::exp(-mean);
-    std::int64_t k = 0;
-    double product = uniform_open();
-    while (product > limit) {
-      ++k;
-      product *= uniform_open();
-    }
-    return k;
-  }
+  if (mean < 10.0) return poisson_by_multiplication(std::exp(-mean));
   // PTRS: W. Hörmann, "The transformed rejection method for generating Poisson random
   // variables", Insurance: Mathematics and Economics 12 (1993) 39–45.
   const double smu = std::sqrt(mean);
@@ -127,6 +107,17 @@ std::int64_t RandomStream::poisson(double mean) {
       return static_cast<std::int64_t>(k);
     }
   }
+}
+
+std::int64_t RandomStream::poisson_by_multiplication(double exp_minus_mean) {
+  // Knuth: count uniforms until their product drops below exp(-mean).
+  std::int64_t k = 0;
+  double product = uniform_open();
+  while (product > exp_minus_mean) {
+    ++k;
+    product *= uniform_open();
+  }
+  return k;
 }
 
 Vec3 RandomStream::unit_vector() {

@@ -24,9 +24,15 @@ class RandomStream {
   /// Member `index` of a family of streams sharing this stream's key (cheap; for parallel use).
   RandomStream at(std::uint64_t index) const;
 
-  std::uint64_t next_u64();
-  double uniform();                                            ///< in [0, 1), 53 random bits
-  double uniform_open();                                       ///< in (0, 1)
+  // Inline: the camera draws a few of these per voxel for millions of voxels per frame.
+  std::uint64_t next_u64() {
+    if (buffered_ == 0) refill();
+    return buffer_[4 - buffered_--];
+  }
+  /// in [0, 1), 53 random bits
+  double uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
+  /// in (0, 1)
+  double uniform_open() { return (static_cast<double>(next_u64() >> 11) + 0.5) * 0x1.0p-53; }
   double uniform(double lo, double hi);                        ///< in [lo, hi)
   std::int64_t uniform_int(std::int64_t lo, std::int64_t hi);  ///< in [lo, hi], inclusive
   double normal();                                             ///< standard normal (Box–Muller)
@@ -34,6 +40,9 @@ class RandomStream {
   /// Poisson variate of the given mean (>= 0): exact, by multiplication below mean 10 and
   /// Hörmann's transformed rejection (PTRS, 1993) above.
   std::int64_t poisson(double mean);
+  /// poisson(mean) for 0 < mean < 10, with `exp_minus_mean` = exp(−mean) given, for a mean
+  /// drawn many times (the camera's dark current): Knuth's multiplication, the same draws.
+  std::int64_t poisson_by_multiplication(double exp_minus_mean);
   Vec3 unit_vector();  ///< uniform on the unit sphere
 
  private:
@@ -45,7 +54,10 @@ class RandomStream {
   std::uint64_t block_ = 0;
   std::uint64_t buffer_[4] = {0, 0, 0, 0};
   int buffered_ = 0;
-  double spare_normal_ = 0.0;
+  // The second normal of a Box–Muller pair, r sin φ, evaluated only when it is asked for: most
+  // streams draw one (the camera's read-out noise, one stream per voxel).
+  double spare_radius_ = 0.0;
+  double spare_angle_ = 0.0;
   bool has_spare_normal_ = false;
 };
 

@@ -39,8 +39,17 @@ void check_camera(const CameraSpec& c) {
 }  // namespace
 
 Camera::Camera(const CameraSpec& spec, const OpticsEffects& effects, RandomStream stream)
-    : spec_(spec), effects_(effects), stream_(stream) {
+    : spec_(spec),
+      effects_(effects),
+      stream_(stream),
+      exp_minus_dark_(std::exp(-spec.dark_current)) {
   check_camera(spec);
+}
+
+std::int64_t Camera::dark_electrons(RandomStream& voxel_stream) const {
+  const double mean = spec_.dark_current;
+  if (mean > 0.0 && mean < 10.0) return voxel_stream.poisson_by_multiplication(exp_minus_dark_);
+  return voxel_stream.poisson(mean);
 }
 
 double Camera::grey_of(double signal, RandomStream& voxel_stream) const {
@@ -51,7 +60,7 @@ double Camera::grey_of(double signal, RandomStream& voxel_stream) const {
   double electrons =
       effects_.shot_noise ? static_cast<double>(voxel_stream.poisson(expected)) : expected;
   if (effects_.dark_current) {
-    electrons += static_cast<double>(voxel_stream.poisson(spec_.dark_current));
+    electrons += static_cast<double>(dark_electrons(voxel_stream));
   }
   if (effects_.readout_noise) electrons += spec_.readout_noise * voxel_stream.normal();
   const double grey = std::floor(spec_.gain * electrons + spec_.offset + 0.5);

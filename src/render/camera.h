@@ -43,9 +43,12 @@ class Camera {
  private:
   double grey_of(double signal, RandomStream& voxel_stream) const;
 
+  std::int64_t dark_electrons(RandomStream& voxel_stream) const;
+
   CameraSpec spec_;
   OpticsEffects effects_;
   RandomStream stream_;
+  double exp_minus_dark_;  // exp(−dark_current), once instead of once per voxel
 };
 
 /// An 8-bit camera's frame as uint8 for writing (values <= 255 by construction of Camera).

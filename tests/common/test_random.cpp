@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "common/random.h"
@@ -61,6 +62,32 @@ TEST(RandomStream, NormalMoments) {
   }
   EXPECT_NEAR(sum / n, 0.0, 0.01);
   EXPECT_NEAR(sum2 / n, 1.0, 0.01);
+}
+
+TEST(RandomStream, NormalsComeInBoxMullerPairs) {
+  // Regression guard for the lazily evaluated second normal: a pair is r cos φ, r sin φ of one
+  // uniform_open and one uniform, bit for bit, and the third normal starts a new pair.
+  RandomStream s = RandomStream(3).child("pairs");
+  RandomStream copy = s;
+  for (int pair = 0; pair < 1000; ++pair) {
+    const double r = std::sqrt(-2.0 * std::log(copy.uniform_open()));
+    const double phi = 2.0 * std::numbers::pi * copy.uniform();
+    ASSERT_EQ(s.normal(), r * std::cos(phi));
+    ASSERT_EQ(s.normal(), r * std::sin(phi));
+  }
+}
+
+TEST(RandomStream, PoissonByMultiplicationDrawsWhatPoissonDraws) {
+  // The camera's dark current uses the cached exp(−mean); its draws are poisson(mean)'s.
+  for (double mu : {0.06, 1.0, 3.0, 9.99}) {
+    RandomStream a = RandomStream(6).child("poisson", static_cast<std::uint64_t>(mu * 100));
+    RandomStream b = a;
+    const double limit = std::exp(-mu);
+    for (int i = 0; i < 10000; ++i) {
+      ASSERT_EQ(a.poisson(mu), b.poisson_by_multiplication(limit)) << mu << " " << i;
+    }
+    EXPECT_EQ(a.next_u64(), b.next_u64());  // and they used the same uniforms
+  }
 }
 
 class PoissonMoments : public ::testing::TestWithParam<double> {};
