@@ -4,7 +4,8 @@
 //      floats against a plain forward + inverse r2c/c2r FFT of the same dims;
 //   2. FFTW_ESTIMATE against FFTW_MEASURE: planning and execution (--no-measure skips it);
 //   3. the whole optics per frame of the paper's two-cell frame (336×275×18 output voxels,
-//      oversampling 2×2×8, phantom 672×550×144, every optics effect on).
+//      oversampling 2×2×8, phantom 672×550×144, every optics effect on), blurred by the FFT
+//      (before) and by the separable passes fused with the axial sum (after), as a ratio.
 // Usage: bench_optics [--threads N] [--repeats R] [--no-measure]
 #include <fftw3.h>
 
@@ -15,6 +16,7 @@
 #include <ctime>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <tbb/global_control.h>
@@ -173,7 +175,13 @@ void fill_two_cells(Volume& phantom) {
   }
 }
 
-void optics_per_frame(int repeats) {
+struct FrameOptics {
+  Timing per_frame;
+  std::vector<std::pair<std::string, filosim::StageTiming>> stages;
+};
+
+// The paper's two-cell frame through the whole microscope, blurred by `method`.
+FrameOptics optics_of_paper_frame(filosim::BlurMethod method, int repeats) {
   filosim::Scene scene;
   scene.info.seed = 1;
   scene.microscope.has_voxel_size = true;
@@ -181,35 +189,51 @@ void optics_per_frame(int repeats) {
   scene.microscope.size = Vec3i(336, 275, 18);
   scene.microscope.oversampling = Vec3i(2, 2, 8);
   scene.effects.optics = {true, true, true, true, true, true};
-  std::printf("\n3. Optics per frame, paper two-cell frame 336×275×18, oversampling 2×2×8\n");
   filosim::Stopwatch clock;
-  filosim::Microscope microscope(scene);
+  filosim::Microscope microscope(scene, nullptr, method);
   const double setup = clock.seconds();
   const Vec3i dims = microscope.phantom_dims();
-  Volume textured = microscope.make_phantom();
-  fill_two_cells(textured);
-  Timing per_frame;
+  Volume phantom = microscope.make_phantom();
+  fill_two_cells(phantom);
+  FrameOptics out;
   filosim::VolumeU16 grey;
-  for (int f = 0; f < repeats; ++f) {
-    Volume phantom = textured;  // the stages work in place; the copy is not timed
-    const Timing t =
-        best_of(1, [&] { microscope.image(phantom, static_cast<std::uint64_t>(f), grey); });
-    per_frame.wall = std::min(per_frame.wall, t.wall);
-    per_frame.cpu = std::min(per_frame.cpu, t.cpu);
+  std::uint64_t frame = 0;
+  out.per_frame = best_of(repeats, [&] { microscope.image(phantom, frame++, grey); });
+  out.stages = microscope.stage_timings();
+  const Volume& psf = *microscope.psf();
+  if (const FftConvolver* fft = microscope.convolver()) {
+    const Vec3i& p = fft->padded_dims();
+    std::printf(
+        "   FFT path:       phantom %d×%d×%d, FFT box %d×%d×%d, PSF %d×%d×%d, set-up %.3f s\n",
+        dims.x(), dims.y(), dims.z(), p.x(), p.y(), p.z(), psf.nx(), psf.ny(), psf.nz(), setup);
+  } else {
+    std::printf("   separable path: phantom %d×%d×%d, PSF %d×%d×%d, set-up %.3f s\n", dims.x(),
+                dims.y(), dims.z(), psf.nx(), psf.ny(), psf.nz(), setup);
   }
-  const Timing plain = plain_fft(dims, repeats);
-  const Vec3i& p = microscope.convolver()->padded_dims();
+  return out;
+}
+
+void optics_per_frame(int repeats) {
   std::printf(
-      "   phantom %d×%d×%d, FFT box %d×%d×%d, PSF %d×%d×%d; set-up (PSF, plans, PSF "
-      "transform) %.3f s\n",
-      dims.x(), dims.y(), dims.z(), p.x(), p.y(), p.z(), microscope.psf()->nx(),
-      microscope.psf()->ny(), microscope.psf()->nz(), setup);
+      "\n3. Optics per frame, paper two-cell frame 336×275×18, oversampling 2×2×8, every\n"
+      "   effect on: the FFT path (before) against the separable path (after)\n");
+  const FrameOptics before = optics_of_paper_frame(filosim::BlurMethod::fft, repeats);
+  const FrameOptics after = optics_of_paper_frame(filosim::BlurMethod::automatic, repeats);
+  const Timing plain = plain_fft(Vec3i(672, 550, 144), repeats);
   std::printf("   plain FFT of the phantom's dims   %.3f s (cpu %.3f s)\n", plain.wall, plain.cpu);
-  std::printf("   whole optics per frame            %s\n", ratio(per_frame, plain).c_str());
-  for (const auto& [name, t] : microscope.stage_timings()) {
-    const double mean = t.seconds / static_cast<double>(t.calls);
-    std::printf("   %-26s mean wall %.3f s over %ld calls, ratio %.2f\n", name.c_str(), mean,
-                t.calls, mean / plain.wall);
+  std::printf("   whole optics, FFT path            %s to the plain FFT\n",
+              ratio(before.per_frame, plain).c_str());
+  std::printf("   whole optics, separable path      %s to the FFT path\n",
+              ratio(after.per_frame, before.per_frame).c_str());
+  std::printf("   %-26s %10s %10s %7s   (mean wall per frame)\n", "stage", "FFT [s]", "separable",
+              "ratio");
+  for (const auto& [name, b] : before.stages) {
+    const double mb = b.seconds / static_cast<double>(b.calls);
+    for (const auto& [other, a] : after.stages) {
+      if (other != name) continue;
+      const double ma = a.seconds / static_cast<double>(a.calls);
+      std::printf("   %-26s %10.4f %10.4f %7.3f\n", name.c_str(), mb, ma, ma / mb);
+    }
   }
 }
 
