@@ -87,33 +87,41 @@ SparseMatrix Compliance::scatter_blocks(const std::vector<MatX>& blocks) const {
           {static_cast<int>(t), static_cast<Eigen::Index>(l)});
     }
   }
-  // Column j of W is the union of the row lists of j's components (each ascending), entries
-  // summed in component order: the same bits for any thread count. Built straight into
-  // compressed columns; a triplet list of every block entry, sorted and transposed, was a
-  // tenth of a crowded run.
+  // Column j of W is the union of the row lists of j's components (each ascending), entries of
+  // one row summed in component order: the same bits for any thread count. Built straight into
+  // compressed columns by merging those lists (a triplet list of every block entry, sorted and
+  // transposed, was a tenth of a crowded run; sorting each column, a twelfth of the response).
   std::vector<int> outer(static_cast<std::size_t>(row_count_) + 1, 0);
   std::vector<int> inner;
   std::vector<double> values;
-  std::vector<std::pair<Eigen::Index, double>> column;
+  struct Cursor {
+    const std::vector<Eigen::Index>* local;  // the component's rows, ascending
+    const MatX* block;
+    Eigen::Index column;  // j's position among the component's rows
+    std::size_t next;     // the next of its rows to merge
+  };
+  std::vector<Cursor> cursors;
   for (Eigen::Index j = 0; j < row_count_; ++j) {
-    column.clear();
+    cursors.clear();
     for (const Membership& m : member[static_cast<std::size_t>(j)]) {
-      const std::vector<Eigen::Index>& local = per_component_[touched_[m.touched]].rows;
-      const MatX& block = blocks[static_cast<std::size_t>(m.touched)];
-      for (std::size_t k = 0; k < local.size(); ++k) {
-        column.emplace_back(local[k], block(static_cast<Eigen::Index>(k), m.local));
-      }
+      cursors.push_back({&per_component_[touched_[m.touched]].rows,
+                         &blocks[static_cast<std::size_t>(m.touched)], m.local, 0});
     }
-    // Stable: entries of one row keep their component order for the sum.
-    std::stable_sort(column.begin(), column.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (std::size_t e = 0; e < column.size(); ++e) {
-      if (e > 0 && column[e].first == column[e - 1].first) {
-        values.back() += column[e].second;
-      } else {
-        inner.push_back(static_cast<int>(column[e].first));
-        values.push_back(column[e].second);
+    for (;;) {
+      Eigen::Index row = row_count_;
+      for (const Cursor& c : cursors) {
+        if (c.next < c.local->size()) row = std::min(row, (*c.local)[c.next]);
       }
+      if (row == row_count_) break;
+      double sum = 0.0;
+      for (Cursor& c : cursors) {  // in component order
+        if (c.next < c.local->size() && (*c.local)[c.next] == row) {
+          sum += (*c.block)(static_cast<Eigen::Index>(c.next), c.column);
+          ++c.next;
+        }
+      }
+      inner.push_back(static_cast<int>(row));
+      values.push_back(sum);
     }
     outer[static_cast<std::size_t>(j) + 1] = static_cast<int>(inner.size());
   }

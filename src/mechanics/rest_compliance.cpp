@@ -72,56 +72,61 @@ void RestCompliance::add_nodes(const std::vector<Eigen::Index>& free_nodes) {
   }
 }
 
-MatX RestCompliance::quadratic_form(const SparseRowMatrix& rows) {
-  assert(ready() && rows.cols() == size());
-  const Eigen::Index k = rows.rows();
-  // The rows' entries by cached DoF (3 slot + axis), adding the nodes not cached yet.
-  std::vector<Eigen::Index> fresh;
-  for (Eigen::Index r = 0; r < k; ++r) {
-    for (SparseRowMatrix::InnerIterator it(rows, r); it; ++it) {
-      const auto node = static_cast<std::size_t>(it.col() / 3);
-      if (slot_[node] == -1) {
-        slot_[node] = -2;  // marked: added below, once
-        fresh.push_back(static_cast<Eigen::Index>(node));
-      }
-    }
-  }
-  add_nodes(fresh);
-  std::vector<int> begin(static_cast<std::size_t>(k) + 1, 0);
-  std::vector<Eigen::Index> dof;
-  std::vector<double> value;
-  for (Eigen::Index r = 0; r < k; ++r) {
-    for (SparseRowMatrix::InnerIterator it(rows, r); it; ++it) {
-      dof.push_back(3 * slot_[static_cast<std::size_t>(it.col() / 3)] + it.col() % 3);
-      value.push_back(it.value());
-    }
-    begin[static_cast<std::size_t>(r) + 1] = static_cast<int>(dof.size());
-  }
+void NodeGroupedRows::clear() {
+  begin.assign(1, 0);
+  node.clear();
+  entry.clear();
+}
 
-  // T = C Hᵀ over the cached DoFs, then W = H T, lower triangle mirrored.
+void NodeGroupedRows::add_row(const SparseRowMatrix& h, Eigen::Index r) {
+  SparseRowMatrix::InnerIterator it(h, r);
+  while (it) {
+    const Eigen::Index n = it.col() / 3;
+    Vec3 e = Vec3::Zero();
+    for (; it && it.col() / 3 == n; ++it) e[it.col() % 3] += it.value();
+    node.push_back(n);
+    entry.push_back(e);
+  }
+  begin.push_back(static_cast<int>(node.size()));
+}
+
+MatX RestCompliance::quadratic_form(const SparseRowMatrix& rows) {
+  NodeGroupedRows grouped;
+  for (Eigen::Index r = 0; r < rows.rows(); ++r) grouped.add_row(rows, r);
+  return quadratic_form(grouped);
+}
+
+MatX RestCompliance::quadratic_form(const NodeGroupedRows& rows) {
+  assert(ready());
+  const Eigen::Index k = rows.rows();
+  // The nodes not cached yet, in the order the rows first touch them.
+  fresh_.clear();
+  for (const Eigen::Index node : rows.node) {
+    assert(node >= 0 && static_cast<std::size_t>(node) < slot_.size());
+    int& slot = slot_[static_cast<std::size_t>(node)];
+    if (slot != -1) continue;
+    slot = -2;  // marked: added below, once
+    fresh_.push_back(node);
+  }
+  add_nodes(fresh_);
+
+  // T = C Hᵀ over the cached DoFs, one product with a node's three columns of C per group,
+  // then W = H T, the lower triangle computed and mirrored so that W is exactly symmetric.
   const auto used = 3 * static_cast<Eigen::Index>(node_.size());
-  MatX t = MatX::Zero(used, k);
+  t_.setZero(used, k);
   for (Eigen::Index r = 0; r < k; ++r) {
-    const int end = begin[static_cast<std::size_t>(r) + 1];
-    for (int e = begin[static_cast<std::size_t>(r)]; e < end;) {
-      // A node's entries in a row are consecutive (its columns ascend): taken together they are
-      // one product with the node's three columns of C, which reads and writes T's column once
-      // instead of once per entry.
-      const Eigen::Index node_dof = dof[static_cast<std::size_t>(e)] / 3 * 3;
-      Vec3 entry = Vec3::Zero();
-      for (; e < end && dof[static_cast<std::size_t>(e)] / 3 * 3 == node_dof; ++e) {
-        entry[dof[static_cast<std::size_t>(e)] - node_dof] += value[static_cast<std::size_t>(e)];
-      }
-      t.col(r).noalias() += blocks_.block(0, node_dof, used, 3) * entry;
+    for (int g = rows.begin[r]; g < rows.begin[r + 1]; ++g) {
+      const Eigen::Index column = 3 * slot_[static_cast<std::size_t>(rows.node[g])];
+      t_.col(r).noalias() += blocks_.middleCols<3>(column).topRows(used) * rows.entry[g];
     }
   }
   MatX w(k, k);
   for (Eigen::Index r = 0; r < k; ++r) {
     for (Eigen::Index s = r; s < k; ++s) {
       double sum = 0.0;
-      for (int e = begin[static_cast<std::size_t>(s)]; e < begin[static_cast<std::size_t>(s) + 1];
-           ++e) {
-        sum += value[static_cast<std::size_t>(e)] * t(dof[static_cast<std::size_t>(e)], r);
+      for (int g = rows.begin[s]; g < rows.begin[s + 1]; ++g) {
+        const Eigen::Index row = 3 * slot_[static_cast<std::size_t>(rows.node[g])];
+        sum += rows.entry[g].dot(t_.block<3, 1>(row, r));
       }
       w(s, r) = sum;
       w(r, s) = sum;

@@ -20,6 +20,21 @@
 
 namespace filosim {
 
+/// Rows of H written node by node: row r is the sum over its groups g in [begin[r], begin[r+1])
+/// of entry[g]ᵀ times the three DoFs of free node node[g]. What the compliance needs of a row
+/// is its nodes, so the rows are kept that way rather than as scalar entries.
+struct NodeGroupedRows {
+  std::vector<int> begin{0};
+  std::vector<Eigen::Index> node;
+  std::vector<Vec3> entry;
+
+  Eigen::Index rows() const { return static_cast<Eigen::Index>(begin.size()) - 1; }
+  void clear();
+  /// Appends one row from a row of H given by DoF (columns ascending, as in a row-major
+  /// SparseMatrix): a node's entries are consecutive, each node becomes one group.
+  void add_row(const SparseRowMatrix& h, Eigen::Index r);
+};
+
 class RestCompliance {
  public:
   /// Analyses and factorises A₀ (upper triangle over the free DoFs, 3 per free node, SPD) and
@@ -34,6 +49,7 @@ class RestCompliance {
 
   /// H A₀⁻¹ Hᵀ (k × k, symmetric) for rows H (k × size()) from the cached node blocks; the
   /// nodes H touches that are not cached yet are added first, in the order they appear in H.
+  MatX quadratic_form(const NodeGroupedRows& rows);
   MatX quadratic_form(const SparseRowMatrix& rows);
 
   /// How many free nodes have their blocks cached.
@@ -46,6 +62,9 @@ class RestCompliance {
   std::vector<int> slot_;           ///< per free node: its slot in blocks_, −1 if not cached
   std::vector<Eigen::Index> node_;  ///< per slot: the free node
   MatX blocks_;                     ///< C by slots, 3 capacity square; the used part 3p × 3p
+  // Workspaces of quadratic_form, kept so that a step allocates nothing once they have grown.
+  std::vector<Eigen::Index> fresh_;
+  MatX t_;
 };
 
 }  // namespace filosim
