@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace filosim {
 
@@ -9,23 +10,26 @@ PcgResult solve_pcg(const std::function<void(const VecX&, VecX&)>& multiply,
                     const std::function<void(const VecX&, VecX&)>& precondition, const VecX& b,
                     VecX& x, double tolerance, int max_iterations) {
   PcgResult result;
-  VecX r = b, z(b.size()), q(b.size());
-  precondition(r, z);
-  const double reference = std::sqrt(r.dot(z));
-  if (!(reference > 0.0)) {  // b = 0 (or P⁻¹ not positive on it): x = 0
-    result.converged = reference == 0.0;
+  if (!(b.cwiseAbs().maxCoeff() > 0.0)) {  // b = 0: x = 0 (or b is not finite)
+    result.converged = b.allFinite();
     x = VecX::Zero(b.size());
     return result;
   }
+  VecX r = b, z(b.size()), q(b.size());
   if (x.size() == b.size()) {  // a starting guess
     multiply(x, q);
     r = b - q;
-    precondition(r, z);
   } else {
     x = VecX::Zero(b.size());
   }
+  precondition(r, z);
   double rz = r.dot(z);
-  result.relative_residual = std::sqrt(std::max(rz, 0.0)) / reference;
+  const auto relative = [&](double rz_now) {
+    const double scale = b.dot(x);
+    return scale > 0.0 ? std::sqrt(std::max(rz_now, 0.0) / scale)
+                       : std::numeric_limits<double>::infinity();
+  };
+  result.relative_residual = relative(rz);
   if (result.relative_residual <= tolerance) {
     result.converged = true;
     return result;
@@ -42,7 +46,7 @@ PcgResult solve_pcg(const std::function<void(const VecX&, VecX&)>& multiply,
     precondition(r, z);
     const double rz_next = r.dot(z);
     if (!std::isfinite(rz_next)) break;
-    result.relative_residual = std::sqrt(std::max(rz_next, 0.0)) / reference;
+    result.relative_residual = relative(rz_next);
     if (result.relative_residual <= tolerance) {
       result.converged = true;
       break;

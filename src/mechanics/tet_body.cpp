@@ -80,13 +80,15 @@ void node_incidences(const Mat4Xi& tets, Eigen::Index node_count, std::vector<in
 void check_parameters(const Material& material, const TetBodySettings& settings) {
   if (!(material.density_mg_per_um3 > 0.0) || !(material.rayleigh_mass_per_s >= 0.0) ||
       !(material.rayleigh_stiffness_s >= 0.0) || !(settings.time_step_s > 0.0) ||
-      !(settings.min_mass_ratio >= 0.0) || !(settings.min_damping_ratio >= 0.0)) {
+      !(settings.min_mass_ratio >= 0.0) || !(settings.min_damping_ratio >= 0.0) ||
+      !(settings.free_motion_tolerance > 0.0 && settings.free_motion_tolerance < 1.0)) {
     std::ostringstream msg;
-    msg << "tet body needs density > 0, Rayleigh coefficients >= 0, h > 0, a mass ratio >= 0 "
-        << "and a damping ratio >= 0, got " << material.density_mg_per_um3 << " mg/um^3, "
-        << material.rayleigh_mass_per_s << " 1/s, " << material.rayleigh_stiffness_s << " s, "
-        << settings.time_step_s << " s, " << settings.min_mass_ratio << ", "
-        << settings.min_damping_ratio;
+    msg << "tet body needs density > 0, Rayleigh coefficients >= 0, h > 0, a mass ratio >= 0, "
+        << "a damping ratio >= 0 and a free-motion tolerance in (0, 1), got "
+        << material.density_mg_per_um3 << " mg/um^3, " << material.rayleigh_mass_per_s << " 1/s, "
+        << material.rayleigh_stiffness_s << " s, " << settings.time_step_s << " s, "
+        << settings.min_mass_ratio << ", " << settings.min_damping_ratio << ", "
+        << settings.free_motion_tolerance;
     throw NumericalError(msg.str());
   }
 }
@@ -105,7 +107,8 @@ TetBody::TetBody(TetMesh mesh, const Material& material, const TetBodySettings& 
       core_nodes_(settings.core_nodes),
       free_index_(free_indices(mesh_.node_count(), core_nodes_)),
       system_(pattern_, free_index_),
-      compliance_mode_(settings.compliance) {
+      compliance_mode_(settings.compliance),
+      free_motion_tolerance_(settings.free_motion_tolerance) {
   check_parameters(material, settings);
   for (Eigen::Index i = 0; i < mesh_.node_count(); ++i) {
     if (pattern_.diagonal(i) < 0) {
@@ -224,21 +227,27 @@ StepStatus TetBody::solve_free_motion(const VecX& b_free, VecX& dv_free) {
   last_iterations_ = 0;
   last_factorized_ = false;
   if (compliance_mode_ == ComplianceMode::exact) return factor_and_solve();
-  // Ã⁻¹ preconditions this step's A (see the header); the last step's solution starts it.
+  // Ã⁻¹ preconditions this step's A (see the header). The start: the last two steps' Δv
+  // extrapolated linearly (Δv changes smoothly from step to step; measured on the paper's
+  // two-cell scene at 1e-5, 2.85 iterations against 3.10 from the last Δv alone).
   const SparseUpper& a = system_.matrix();
   dv_free = last_free_velocity_change_;
+  if (earlier_free_velocity_change_.size() == dv_free.size()) {
+    dv_free = 2.0 * last_free_velocity_change_ - earlier_free_velocity_change_;
+  }
   const PcgResult pcg =
       solve_pcg([&](const VecX& v, VecX& out) { out = a.selfadjointView<Eigen::Upper>() * v; },
                 [&](const VecX& r, VecX& out) {
                   out.resize(r.size());
                   warped_solve(r, out);
                 },
-                b_free, dv_free, free_motion_tolerance, free_motion_max_iterations);
+                b_free, dv_free, free_motion_tolerance_, free_motion_max_iterations);
   last_iterations_ = pcg.iterations;
   if (!pcg.converged) {
     const StepStatus direct = factor_and_solve();
     if (direct != StepStatus::ok) return direct;
   }
+  earlier_free_velocity_change_.swap(last_free_velocity_change_);
   last_free_velocity_change_ = dv_free;
   return StepStatus::ok;
 }
@@ -383,24 +392,18 @@ void TetBody::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) con
 
 MatX TetBody::compliance(const SparseRowMatrix& rows) const {
   if (compliance_mode_ == ComplianceMode::exact) return cholesky_.inverse_quadratic_form(rows);
-  // H Ã⁻¹ Hᵀ = (H R) A₀⁻¹ (H R)ᵀ: each node's three entries of a row rotated by R_iᵀ. The
-  // columns of a row are ascending, so a node's entries are consecutive.
-  std::vector<Eigen::Triplet<double>> rotated;
-  rotated.reserve(static_cast<size_t>(3 * rows.nonZeros()));
+  // H Ã⁻¹ Hᵀ = (H R) A₀⁻¹ (H R)ᵀ: each node's three entries of a row rotated by R_iᵀ.
+  NodeGroupedRows& rest_rows = rest_frame_rows_;
+  rest_rows.clear();
   for (Eigen::Index r = 0; r < rows.rows(); ++r) {
-    SparseRowMatrix::InnerIterator it(rows, r);
-    while (it) {
-      const Eigen::Index node = it.col() / 3;
-      Vec3 entry = Vec3::Zero();
-      for (; it && it.col() / 3 == node; ++it) entry[it.col() % 3] += it.value();
-      const Vec3 rest_frame = node_rotations_[static_cast<size_t>(node)].transpose() * entry;
-      for (int k = 0; k < 3; ++k) {
-        rotated.emplace_back(static_cast<int>(r), static_cast<int>(3 * node + k), rest_frame[k]);
-      }
+    rest_rows.add_row(rows, r);
+    for (int g = rest_rows.begin[static_cast<size_t>(r)]; g < rest_rows.begin.back(); ++g) {
+      Vec3& entry = rest_rows.entry[static_cast<size_t>(g)];
+      entry =
+          node_rotations_[static_cast<size_t>(rest_rows.node[static_cast<size_t>(g)])].transpose() *
+          entry;
     }
   }
-  SparseRowMatrix rest_rows(rows.rows(), rows.cols());
-  rest_rows.setFromTriplets(rotated.begin(), rotated.end());
   return rest_compliance_.quadratic_form(rest_rows);
 }
 

@@ -16,12 +16,12 @@
 //   Ã⁻¹ Hᵀ λ, so the constraints are met exactly for the correction applied; what differs from
 //   exact is how the correction spreads through the body (Saupin, Duriez & Cotin 2008). The
 //   free motion is still the exact implicit step with this step's A, solved by conjugate
-//   gradients preconditioned with Ã⁻¹ to a relative residual of free_motion_tolerance (its
-//   error moves a node by about 1e-8 of one step's velocity change times h, far below the
-//   constraint tolerance): A and Ã differ only where element rotations differ from their
-//   nodes', so a few iterations suffice (6 on average in the paper's two-cell scene at 1e-10).
-//   If they have not converged in free_motion_max_iterations, A is factorised and solved
-//   directly; last_free_motion_factorized() says so.
+//   gradients preconditioned with Ã⁻¹ to a relative error (energy norm) of
+//   TetBodySettings::free_motion_tolerance, started from the last two steps' Δv extrapolated:
+//   A and Ã differ only where element rotations differ from their nodes', so a few iterations
+//   suffice (about 3 on average in the paper's two-cell scene at 1e-5). If they have not
+//   converged in free_motion_max_iterations, A is factorised and solved directly;
+//   last_free_motion_factorized() says so.
 #include <optional>
 #include <vector>
 
@@ -38,7 +38,6 @@
 namespace filosim {
 
 /// The warped mode's free-motion solver (see the file comment).
-inline constexpr double free_motion_tolerance = 1e-8;
 inline constexpr int free_motion_max_iterations = 50;
 
 struct TetBodySettings {
@@ -51,6 +50,9 @@ struct TetBodySettings {
   /// The damping ratio the slowest mode (core held) is brought to by lowering the floor
   /// (tet_slowest_mode.h); 0: the floor is kept whole. >= 0
   double min_damping_ratio = 2.0;
+  /// warped: the free motion's conjugate gradients stop at this relative error in the energy
+  /// norm (preconditioned_cg.h; scene key solver.free_motion_tolerance). In (0, 1).
+  double free_motion_tolerance = 1e-5;
 };
 
 class TetBody final : public Component {
@@ -189,14 +191,16 @@ class TetBody final : public Component {
   std::vector<Mat3> blocks_;  // K at those positions
 
   ComplianceMode compliance_mode_;
-  std::vector<Mat3> rest_blocks_;           // warped: K₀, for A₀ of another time step
-  double rest_step_s_ = 0.0;                // warped: the h that A₀ was built for
-  mutable RestCompliance rest_compliance_;  // warped: its cache grows in compliance()
-  std::vector<Mat3> node_rotations_;        // warped: per free node
+  std::vector<Mat3> rest_blocks_;            // warped: K₀, for A₀ of another time step
+  double rest_step_s_ = 0.0;                 // warped: the h that A₀ was built for
+  mutable RestCompliance rest_compliance_;   // warped: its cache grows in compliance()
+  mutable NodeGroupedRows rest_frame_rows_;  // warped: compliance()'s rows, reused
+  std::vector<Mat3> node_rotations_;         // warped: per free node
   int last_iterations_ = 0;
-  // warped: the last free motion's Δv, the next one's starting guess. State of the run: a
-  // resume that must reproduce a run bit for bit has to restore it.
-  VecX last_free_velocity_change_;
+  double free_motion_tolerance_;
+  // warped: the last two free motions' Δv, extrapolated into the next one's starting guess.
+  // State of the run: a resume that must reproduce a run bit for bit has to restore them.
+  VecX last_free_velocity_change_, earlier_free_velocity_change_;
   bool last_factorized_ = false;
 };
 

@@ -94,6 +94,9 @@ struct SolverSettings {
   double alarm_distance_um = 0.3;     ///< pairs closer than this get a contact row; > contact
   double contact_distance_um = 0.01;  ///< gap kept between surfaces; > 0
   ComplianceMode compliance = ComplianceMode::warped;
+  /// warped: relative error (energy norm) the bodies' free-motion conjugate gradients stop at;
+  /// in (0, 1)
+  double free_motion_tolerance = 1e-5;
   int threads = 0;               ///< 0 = all cores
   double min_mass_ratio = 0.01;  ///< mass floor m >= c h² K_ii; >= 0
   /// The floor of a body is lowered until its slowest mode reaches this damping ratio; 0: kept

@@ -16,6 +16,7 @@ MechanicalModel::MechanicalModel(const Scene& scene, const Geometry& geometry) {
     settings.min_mass_ratio = scene.solver.min_mass_ratio;
     settings.min_damping_ratio = scene.solver.min_damping_ratio;
     settings.compliance = scene.solver.compliance;
+    settings.free_motion_tolerance = scene.solver.free_motion_tolerance;
     settings.core_nodes = select_core_nodes(cell.mesh, spec.trajectory.core_radius_um);
     if (static_cast<Eigen::Index>(settings.core_nodes.size()) == cell.mesh.node_count()) {
       throw InputError(spec.where,

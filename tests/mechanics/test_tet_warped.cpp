@@ -18,9 +18,11 @@ namespace {
 using test::kPaperMassRatio;
 using test::kPaperTimeStep;
 
-TetBodySettings settings(ComplianceMode mode, std::vector<Eigen::Index> core) {
+TetBodySettings settings(ComplianceMode mode, std::vector<Eigen::Index> core,
+                         double free_motion_tolerance = 1e-10) {
   TetBodySettings s{kPaperTimeStep, kPaperMassRatio, std::move(core)};
   s.compliance = mode;
+  s.free_motion_tolerance = free_motion_tolerance;
   return s;
 }
 
@@ -115,9 +117,11 @@ TEST(PreconditionedCg, SolvesAnSpdSystemToTheTolerance) {
 // A body in both modes, stepped once from the same state.
 struct BodyPair {
   TetBody exact, warped;
-  BodyPair(const TetMesh& mesh, const std::vector<Eigen::Index>& core)
+  BodyPair(const TetMesh& mesh, const std::vector<Eigen::Index>& core,
+           double free_motion_tolerance = 1e-10)
       : exact(mesh, test::paper_body_material(), settings(ComplianceMode::exact, core)),
-        warped(mesh, test::paper_body_material(), settings(ComplianceMode::warped, core)) {}
+        warped(mesh, test::paper_body_material(),
+               settings(ComplianceMode::warped, core, free_motion_tolerance)) {}
   void set(const Mat3X& x, const Mat3X& v, const Mat3X& core_targets) {
     for (TetBody* b : {&exact, &warped}) {
       b->set_positions(x);
@@ -155,22 +159,30 @@ TEST(TetWarped, CompliancesAgreeAtRestAndUnderARigidRotation) {
   }
 }
 
+// A strained, moving state of a ball: twisted about z by up to ±0.3 rad (every element
+// rotated differently), roughened, with random velocities.
+struct StrainedState {
+  Mat3X x, v;
+  StrainedState(const TetMesh& mesh, RandomStream& random)
+      : x(mesh.rest_positions), v(3, mesh.node_count()) {
+    for (Eigen::Index i = 0; i < mesh.node_count(); ++i) {
+      const Vec3 p = mesh.rest_positions.col(i);
+      x.col(i) = Eigen::AngleAxisd(0.1 * p.z(), Vec3::UnitZ()) * p;
+      for (int d = 0; d < 3; ++d) {
+        x(d, i) += 0.02 * random.uniform(-1, 1);
+        v(d, i) = random.normal();
+      }
+    }
+  }
+};
+
 TEST(TetWarped, FreeMotionIsTheExactStepAndTheCorrectionMatchesItsCompliance) {
   RandomStream random = RandomStream(8).child("warped_free_motion");
   const TetMesh mesh = test::ball_mesh(3, 3.0);
   BodyPair pair(mesh, select_core_nodes(mesh, 1.0));
-  // A strained, moving state: twisted about z by up to ±0.3 rad (every element rotated
-  // differently), roughened, with random velocities.
-  Mat3X x = mesh.rest_positions, v(3, mesh.node_count());
-  for (Eigen::Index i = 0; i < mesh.node_count(); ++i) {
-    const Vec3 p = mesh.rest_positions.col(i);
-    x.col(i) = Eigen::AngleAxisd(0.1 * p.z(), Vec3::UnitZ()) * p;
-    for (int d = 0; d < 3; ++d) {
-      x(d, i) += 0.02 * random.uniform(-1, 1);
-      v(d, i) = random.normal();
-    }
-  }
-  pair.set(x, v, core_positions(pair.exact, mesh.rest_positions));
+  const StrainedState start(mesh, random);
+  const Mat3X& x = start.x;
+  pair.set(x, start.v, core_positions(pair.exact, mesh.rest_positions));
   pair.step();
   const double motion = (pair.exact.positions() - x).cwiseAbs().maxCoeff();
   EXPECT_LT((pair.warped.positions() - pair.exact.positions()).cwiseAbs().maxCoeff(),
@@ -196,6 +208,29 @@ TEST(TetWarped, FreeMotionIsTheExactStepAndTheCorrectionMatchesItsCompliance) {
             1e-9 * (w * lambda).cwiseAbs().maxCoeff());
   // ... and that compliance is close to the exact one for this moderate strain.
   EXPECT_LT(relative_difference(w, pair.exact.compliance(rows)), 0.1);
+}
+
+// solver.free_motion_tolerance: the warped free motion's distance from the exact step shrinks
+// with the tolerance, and stays within a small multiple of it (relative to the step's motion).
+TEST(TetWarped, FreeMotionErrorFollowsItsTolerance) {
+  const TetMesh mesh = test::ball_mesh(3, 3.0);
+  double previous_error = 1e300;
+  int previous_iterations = -1;
+  for (const double tolerance : {1e-3, 1e-5, 1e-7}) {
+    RandomStream random = RandomStream(8).child("warped_free_motion");
+    BodyPair pair(mesh, select_core_nodes(mesh, 1.0), tolerance);
+    const StrainedState start(mesh, random);
+    pair.set(start.x, start.v, core_positions(pair.exact, mesh.rest_positions));
+    pair.step();
+    const double motion = (pair.exact.positions() - start.x).cwiseAbs().maxCoeff();
+    const double error =
+        (pair.warped.positions() - pair.exact.positions()).cwiseAbs().maxCoeff() / motion;
+    EXPECT_LT(error, 10 * tolerance);
+    EXPECT_LE(error, previous_error);
+    EXPECT_GT(pair.warped.last_free_motion_iterations(), previous_iterations);
+    previous_error = error;
+    previous_iterations = pair.warped.last_free_motion_iterations();
+  }
 }
 
 }  // namespace

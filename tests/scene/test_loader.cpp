@@ -78,6 +78,7 @@ TEST(SceneLoader, FillsDefaultsAndAcceptsEveryVectorNotation) {
   EXPECT_EQ(s.solver.max_iterations, 1000);
   EXPECT_DOUBLE_EQ(s.solver.min_mass_ratio, 0.01);
   EXPECT_DOUBLE_EQ(s.solver.min_damping_ratio, 2.0);
+  EXPECT_DOUBLE_EQ(s.solver.free_motion_tolerance, 1e-5);
   EXPECT_DOUBLE_EQ(s.solver.filopodium_min_damping_ratio, 0.0);
   EXPECT_DOUBLE_EQ(s.medium.viscosity_pa_s, 1e-3);  // water, Pa·s
   EXPECT_DOUBLE_EQ(s.texture.particles_per_um3, 1000.0);

@@ -101,6 +101,11 @@ void read_solver(TableReader& root, Scene& scene) {
   if (auto mode = t.choice("compliance", {"exact", "warped"})) {
     s.compliance = *mode == "exact" ? ComplianceMode::exact : ComplianceMode::warped;
   }
+  s.free_motion_tolerance =
+      positive_quantity(t, "free_motion_tolerance", Dimension::dimensionless, 1e-5);
+  if (!(s.free_motion_tolerance < 1.0)) {
+    t.error("free_motion_tolerance", "must be below 1 (a relative error)");
+  }
   s.threads = integer_at_least(t, "threads", 0, 0);
   s.min_mass_ratio =
       positive_quantity(t, "min_mass_ratio", Dimension::dimensionless, 0.01, /*allow_zero=*/true);
