@@ -18,6 +18,11 @@ filosim_add_benchmark(bench_tet_cholesky
   SOURCES bench_tet_cholesky.cpp ${PROJECT_SOURCE_DIR}/tests/mechanics/tet_test_meshes.cpp
   LIBS filosim::mechanics ext::tbb)
 target_include_directories(bench_tet_cholesky PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# Cell bodies: the warped compliance and correction for rows shaped like the paper scene's.
+filosim_add_benchmark(bench_compliance
+  SOURCES bench_compliance.cpp ${PROJECT_SOURCE_DIR}/tests/mechanics/tet_test_meshes.cpp
+  LIBS filosim::mechanics ext::tbb)
+target_include_directories(bench_compliance PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # Proximity detection (issue 6): time per step against the number of primitives, 1k to 100k.
 filosim_add_benchmark(bench_collision SOURCES bench_collision.cpp LIBS filosim::collision)
 filosim_add_benchmark(bench_meshing SOURCES bench_meshing.cpp LIBS filosim::geometry)
