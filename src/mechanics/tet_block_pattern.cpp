@@ -48,25 +48,53 @@ TetBlockPattern::TetBlockPattern(const Mat4Xi& tets, Eigen::Index node_count) {
   }
   contribution_begin_.push_back(static_cast<int>(contributions_.size()));
   for (size_t i = 0; i + 1 < row_begin_.size(); ++i) row_begin_[i + 1] += row_begin_[i];
+  mirror_.resize(column_.size());
+  for (Eigen::Index i = 0; i < node_count; ++i) {
+    for (int k = row_begin(i); k < row_begin(i + 1); ++k) {
+      const Eigen::Index j = column(k);
+      const auto first = column_.begin() + row_begin(j), last = column_.begin() + row_begin(j + 1);
+      const auto at = std::lower_bound(first, last, static_cast<int>(i));
+      assert(at != last && *at == i);
+      mirror_[static_cast<size_t>(k)] = static_cast<int>(at - column_.begin());
+    }
+  }
 }
 
 void TetBlockPattern::assemble(const std::vector<TetRestData>& rest,
                                const std::vector<Mat34>& rotated_gradients,
                                const LameParameters& lame, std::vector<Mat3>& blocks) const {
   blocks.resize(column_.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, column_.size()),
-                    [&](const tbb::blocked_range<size_t>& range) {
-                      for (size_t k = range.begin(); k != range.end(); ++k) {
-                        Mat3 sum = Mat3::Zero();
-                        for (int c = contribution_begin_[k]; c < contribution_begin_[k + 1]; ++c) {
-                          const int code = contributions_[static_cast<size_t>(c)];
-                          const auto e = static_cast<size_t>(code / 16);
-                          sum += tet_stiffness_block(rotated_gradients[e], rest[e].volume_um3, lame,
-                                                     (code / 4) % 4, code % 4);
+  // The upper blocks (column >= row) summed, then each lower one as its mirror's transpose.
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, node_count()),
+                    [&](const tbb::blocked_range<Eigen::Index>& range) {
+                      for (Eigen::Index i = range.begin(); i != range.end(); ++i) {
+                        // Columns ascend, so the upper blocks start at the diagonal (a node
+                        // in no tetrahedron has no blocks at all).
+                        const int upper = diagonal(i) >= 0 ? diagonal(i) : row_begin(i + 1);
+                        for (int k = upper; k < row_begin(i + 1); ++k) {
+                          Mat3 sum = Mat3::Zero();
+                          for (int c = contribution_begin_[static_cast<size_t>(k)];
+                               c < contribution_begin_[static_cast<size_t>(k) + 1]; ++c) {
+                            const int code = contributions_[static_cast<size_t>(c)];
+                            const auto e = static_cast<size_t>(code / 16);
+                            sum += tet_stiffness_block(rotated_gradients[e], rest[e].volume_um3,
+                                                       lame, (code / 4) % 4, code % 4);
+                          }
+                          blocks[static_cast<size_t>(k)] = sum;
                         }
-                        blocks[k] = sum;
                       }
                     });
+  tbb::parallel_for(
+      tbb::blocked_range<Eigen::Index>(0, node_count()),
+      [&](const tbb::blocked_range<Eigen::Index>& range) {
+        for (Eigen::Index i = range.begin(); i != range.end(); ++i) {
+          const int upper = diagonal(i) >= 0 ? diagonal(i) : row_begin(i + 1);
+          for (int k = row_begin(i); k < upper; ++k) {
+            blocks[static_cast<size_t>(k)] =
+                blocks[static_cast<size_t>(mirror_[static_cast<size_t>(k)])].transpose();
+          }
+        }
+      });
 }
 
 void TetBlockPattern::multiply(const std::vector<Mat3>& blocks, const VecX& v, VecX& y) const {

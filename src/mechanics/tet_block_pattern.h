@@ -42,6 +42,10 @@ class TetBlockPattern {
   // ascending.
   std::vector<int> contribution_begin_;
   std::vector<int> contributions_;
+  // Per block (i, j): the index of block (j, i). A lower block is its mirror's transpose bit
+  // for bit (the same tetrahedra in the same order, each contribution the transpose of the
+  // other's: tet_stiffness_block), so only the upper ones are summed.
+  std::vector<int> mirror_;
 };
 
 }  // namespace filosim
