@@ -7,4 +7,5 @@ filosim_add_module(collision
           internal/narrowphase.cpp internal/obstacle_set.cpp internal/pair_geometry.cpp
           internal/plane_pairs.cpp internal/primitive_tree.cpp internal/proximity_component.cpp
           internal/scene_obstacles.cpp
-  PUBLIC_DEPS filosim::common filosim::scene filosim::geometry ext::bullet)
+  PUBLIC_DEPS filosim::common filosim::scene filosim::geometry ext::bullet
+  PRIVATE_DEPS ext::tbb)

@@ -1,7 +1,11 @@
 #include "collision/proximity_layer.h"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 
 #include "collision/internal/broadphase.h"
 #include "collision/internal/narrowphase.h"
@@ -17,7 +21,10 @@ struct ProximityLayer::Impl {
   std::vector<Candidate> candidates;
   btDbvt traversal;  ///< only its stack is used, kept from detection to detection
   std::vector<Contact> contacts;
-  GjkQuery gjk;
+  std::vector<std::optional<Contact>> found;  ///< per candidate, in candidate order
+  // One GJK solver per thread: a query keeps no state from one pair to the next (its simplex
+  // is reset per pair), so which thread answers a pair does not change the answer.
+  tbb::enumerable_thread_specific<GjkQuery> gjk;
   ProximityStats stats;
 
   double half_alarm() const { return 0.5 * settings.alarm_distance_um; }
@@ -163,7 +170,15 @@ void ProximityLayer::set_positions(int component, const Eigen::Ref<const Mat3X>&
 const std::vector<Contact>& ProximityLayer::detect() {
   Impl& m = *impl_;
   DetectionFigures f;
-  const long gjk_before = m.gjk.gjk_calls(), epa_before = m.gjk.epa_calls();
+  const auto gjk_counts = [&m] {
+    std::pair<long, long> calls{0, 0};
+    for (const GjkQuery& q : m.gjk) {
+      calls.first += q.gjk_calls();
+      calls.second += q.epa_calls();
+    }
+    return calls;
+  };
+  const auto [gjk_before, epa_before] = gjk_counts();
   Stopwatch clock;
   m.refit();
   f.refit_s = clock.seconds();
@@ -171,17 +186,22 @@ const std::vector<Contact>& ProximityLayer::detect() {
   find_candidates(m.components, m.settings.classes, m.half_alarm(), m.traversal, m.candidates);
   f.broadphase_s = clock.seconds();
   clock.restart();
+  // The pairs in parallel, kept in candidate order: the same contacts for any thread count.
+  m.found.assign(m.candidates.size(), std::nullopt);
+  tbb::parallel_for(std::size_t{0}, m.candidates.size(), [&m](std::size_t i) {
+    m.found[i] =
+        narrowphase(m.components, m.candidates[i], m.gjk.local(), m.settings.alarm_distance_um);
+  });
   m.contacts.clear();
-  for (const Candidate& k : m.candidates) {
-    if (auto c = narrowphase(m.components, k, m.gjk, m.settings.alarm_distance_um)) {
-      m.contacts.push_back(*c);
-    }
+  for (const std::optional<Contact>& c : m.found) {
+    if (c) m.contacts.push_back(*c);
   }
   f.narrowphase_s = clock.seconds();
   f.candidate_pairs = static_cast<long>(m.candidates.size());
   f.contacts = static_cast<long>(m.contacts.size());
-  f.gjk_calls = m.gjk.gjk_calls() - gjk_before;
-  f.epa_calls = m.gjk.epa_calls() - epa_before;
+  const auto [gjk_after, epa_after] = gjk_counts();
+  f.gjk_calls = gjk_after - gjk_before;
+  f.epa_calls = epa_after - epa_before;
   ++m.stats.detections;
   m.stats.last = f;
   m.stats.total += f;

@@ -4,4 +4,5 @@ filosim_add_module(sim
           relaxation.cpp root_attachment.cpp simulation.cpp
           step_record.cpp tip_force_schedule.cpp trajectory.cpp
   PUBLIC_DEPS filosim::mechanics filosim::collision filosim::geometry filosim::scene
-              filosim::common)
+              filosim::common
+  PRIVATE_DEPS ext::tbb)

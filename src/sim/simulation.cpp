@@ -4,6 +4,8 @@
 #include <map>
 #include <optional>
 
+#include <tbb/task_group.h>
+
 #include "collision/proximity_layer.h"
 #include "collision/scene_proximity.h"
 #include "common/error.h"
@@ -31,6 +33,7 @@ struct Simulation::Impl {
 
   void drive();
   void free_motion();
+  void send_positions();
   std::vector<Contact> detect_now();
   void detect();
   void respond();
@@ -113,14 +116,19 @@ void Simulation::Impl::free_motion() {
   }
 }
 
-// The contacts at the model's current positions.
-std::vector<Contact> Simulation::Impl::detect_now() {
+// The proximity layer keeps its own copy of the positions.
+void Simulation::Impl::send_positions() {
   for (int c = 0; c < model.body_count(); ++c) {
     proximity->set_positions(body_component(c), model.body(c).positions());
   }
   for (int f = 0; f < model.chain_count(); ++f) {
     proximity->set_positions(model.chain_component(f), model.chain(f).positions());
   }
+}
+
+// The contacts at the model's current positions.
+std::vector<Contact> Simulation::Impl::detect_now() {
+  send_positions();
   return proximity->detect();
 }
 
@@ -276,12 +284,28 @@ const StepRecord& Simulation::step() {
   s.record.time_s = s.step * s.scene.info.time_step_s;
   s.drive();
   s.guard.remember(s.model);
+  // The contacts at the step's start are found beside the free motion: the proximity layer
+  // works on its own copy of the start positions, so the two share no state, and the second
+  // core has work while a body's free motion runs alone. Its time is its own (detection).
+  double detection_ms = 0.0;
+  tbb::task_group beside;
+  if (s.proximity) {
+    s.send_positions();
+    beside.run([&s, &detection_ms] {
+      Stopwatch own;
+      s.held = s.proximity->detect();
+      detection_ms = 1e3 * own.seconds();
+    });
+  }
   Stopwatch clock;
-  if (s.proximity) s.held = s.detect_now();
-  const double detection_ms = 1e3 * clock.seconds();
-  clock.restart();
-  s.free_motion();
+  try {
+    s.free_motion();
+  } catch (...) {
+    beside.wait();
+    throw;
+  }
   s.record.ms_dynamics = 1e3 * clock.seconds();
+  beside.wait();
   clock.restart();
   s.detect();
   s.record.ms_detection = detection_ms + 1e3 * clock.seconds();
