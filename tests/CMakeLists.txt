@@ -40,7 +40,7 @@ function(filosim_add_test_suite name)
                        PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
-foreach(dir IN LISTS FILOSIM_MODULES ITEMS app scenes stability install)
+foreach(dir IN LISTS FILOSIM_MODULES ITEMS app scenes stability install tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
