@@ -108,6 +108,30 @@ class SceneEdit(unittest.TestCase):
             set_key(self.TEXT, "solver", "tolerance", "1e-6 um")
 
 
+def load_tool():
+    import importlib.machinery
+    import importlib.util
+    path = str(pathlib.Path(ARGS.source) / "tools" / "accuracy_vs_time")
+    loader = importlib.machinery.SourceFileLoader("accuracy_vs_time", path)
+    module = importlib.util.module_from_spec(importlib.util.spec_from_loader(loader.name, loader))
+    loader.exec_module(module)
+    return module
+
+
+class FailedSettings(unittest.TestCase):
+    def test_a_failed_run_is_reported_and_never_recommended(self):
+        tool = load_tool()
+        failed = tool.measure(None, tool.RunFailed(1, "filosim: error: step 163: diverged"), None)
+        self.assertTrue(failed["status"].startswith("failed (exit 1): filosim: error: step 163"))
+        self.assertEqual(failed["error"], math.inf)
+        rows = [dict(failed, knob="k", setting="coarse", is_reference=False, is_default=False),
+                dict(knob="k", setting="fine", is_reference=False, is_default=True, status="ok",
+                     error=1e-4, cost_seconds=2.0, smallest_gap_um=0.005)]
+        self.assertEqual(tool.recommendation(rows, "k", 1e-3), "cheapest within 0.001 um: fine")
+        rows[1]["smallest_gap_um"] = -0.03  # penetrating beyond the audit's bound
+        self.assertIn("no setting", tool.recommendation(rows, "k", 1e-3))
+
+
 class EndToEnd(unittest.TestCase):
     def test_two_settings_per_knob_on_a_small_scene(self):
         out = pathlib.Path(ARGS.work) / "study"
