@@ -9,41 +9,18 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <ctime>
-#include <functional>
 #include <vector>
 
 #include "common/random.h"
+#include "cpu_time.h"
 #include "mechanics/tet_body.h"
 #include "mechanics/tet_core.h"
+#include "mechanics/tet_test_materials.h"
 #include "mechanics/tet_test_meshes.h"
 
 namespace {
 
 using namespace filosim;
-
-// Median over `repeats` batches of `batch` calls of the process CPU time per call [s] (CPU
-// time: the build machines are shared).
-double median_seconds(int repeats, const std::function<void()>& f, int batch = 1) {
-  std::vector<double> t;
-  for (int r = 0; r < repeats; ++r) {
-    const std::clock_t start = std::clock();
-    for (int b = 0; b < batch; ++b) f();
-    t.push_back(static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / batch);
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
-
-Material paper_body() {
-  Material m;
-  m.young_pa = 1e4;
-  m.poisson = 0.45;
-  m.density_mg_per_um3 = 1e-9;
-  m.rayleigh_mass_per_s = 0.1;
-  m.rayleigh_stiffness_s = 0.1;
-  return m;
-}
 
 // The `count` free nodes nearest to free node `centre` (itself first).
 std::vector<Eigen::Index> nearest_free(const TetBody& body, const Mat3X& x, Eigen::Index centre,
@@ -77,7 +54,7 @@ int main() {
   const TetMesh mesh = test::ball_mesh(5, radius);
   TetBodySettings settings{0.01, 0.01, select_core_nodes(mesh, 0.3 * radius)};
   settings.compliance = ComplianceMode::warped;
-  TetBody body(mesh, paper_body(), settings);
+  TetBody body(mesh, test::paper_body_material(), settings);
   RandomStream random = RandomStream(4).child("bench_compliance");
   Mat3X v(3, mesh.node_count());
   for (Eigen::Index i = 0; i < v.size(); ++i) v.data()[i] = 0.1 * random.normal();
@@ -108,13 +85,13 @@ int main() {
   Eigen::SparseMatrix<double> a = upper + lower;
   a.diagonal() = upper.diagonal();
   VecX x = VecX::Ones(a.cols()), y(a.rows());
-  const double spmv = median_seconds(
+  const double spmv = bench::median_cpu_seconds(
       9, [&] { y.noalias() = a * x; }, 200);
   body.compliance(h);  // fills the cache, as the first contact step of a run does
-  const double compliance = median_seconds(
+  const double compliance = bench::median_cpu_seconds(
       9, [&] { body.compliance(h); }, 5);
   const VecX impulse = h.transpose() * lambda;
-  const double correction = median_seconds(
+  const double correction = bench::median_cpu_seconds(
       9, [&] { body.apply_impulse(impulse); }, 5);
 
   std::printf("Ratios of CPU time to one sparse product y = A x (1 TBB thread)\n");

@@ -7,46 +7,24 @@
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
-#include <functional>
 #include <vector>
 
 #include "common/random.h"
+#include "cpu_time.h"
 #include "mechanics/tet_body.h"
 #include "mechanics/tet_core.h"
+#include "mechanics/tet_test_materials.h"
 #include "mechanics/tet_test_meshes.h"
 
 namespace {
 
 using namespace filosim;
 
-// Median over `repeats` batches of `batch` calls of the process CPU time per call [s]. CPU
-// time, not wall time: the build machines are shared, and every thread the call starts
-// (CHOLMOD's OpenMP regions included) is counted.
-double median_seconds(int repeats, const std::function<void()>& f, int batch = 1) {
-  std::vector<double> t;
-  for (int r = 0; r < repeats; ++r) {
-    const std::clock_t start = std::clock();
-    for (int b = 0; b < batch; ++b) f();
-    t.push_back(static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / batch);
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
-
-Material paper_body() {
-  Material m;
-  m.young_pa = 1e4;
-  m.poisson = 0.45;
-  m.density_mg_per_um3 = 1e-9;
-  m.rayleigh_mass_per_s = 0.1;
-  m.rayleigh_stiffness_s = 0.1;
-  return m;
-}
-
 void run(int n, double radius_um) {
   const TetMesh mesh = test::ball_mesh(n, radius_um);
   const std::clock_t setup_start = std::clock();
-  TetBody body(mesh, paper_body(), {0.01, 0.01, select_core_nodes(mesh, 0.3 * radius_um)});
+  TetBody body(mesh, test::paper_body_material(),
+               {0.01, 0.01, select_core_nodes(mesh, 0.3 * radius_um)});
   const double setup = static_cast<double>(std::clock() - setup_start) / CLOCKS_PER_SEC;
   RandomStream random = RandomStream(4).child("bench_tet_cholesky");
   Mat3X v(3, mesh.node_count());
@@ -60,17 +38,17 @@ void run(int n, double radius_um) {
   a.diagonal() = upper.diagonal();
   VecX x = VecX::Ones(a.cols()), y(a.rows());
   const int batch = std::max(10, static_cast<int>(2e7 / static_cast<double>(a.nonZeros())));
-  const double spmv = median_seconds(
+  const double spmv = bench::median_cpu_seconds(
       9, [&] { y.noalias() = a * x; }, batch);
 
   SparseCholesky cholesky;
-  const double analyze = median_seconds(3, [&] { cholesky.analyze(upper); });
-  const double factor = median_seconds(5, [&] { cholesky.factorize(upper); });
+  const double analyze = bench::median_cpu_seconds(3, [&] { cholesky.analyze(upper); });
+  const double factor = bench::median_cpu_seconds(5, [&] { cholesky.factorize(upper); });
   MatX rhs = MatX::Ones(a.rows(), 1), out(a.rows(), 1);
-  const double solve1 = median_seconds(20, [&] { cholesky.solve(rhs, out); });
+  const double solve1 = bench::median_cpu_seconds(20, [&] { cholesky.solve(rhs, out); });
   MatX rhs32 = MatX::Ones(a.rows(), 32), out32(a.rows(), 32);
-  const double solve32 = median_seconds(5, [&] { cholesky.solve(rhs32, out32); });
-  const double step = median_seconds(5, [&] { body.free_motion(0.01); });
+  const double solve32 = bench::median_cpu_seconds(5, [&] { cholesky.solve(rhs32, out32); });
+  const double step = bench::median_cpu_seconds(5, [&] { body.free_motion(0.01); });
 
   std::printf("%7ld %8ld %10ld %10.3g %8s %9.3g | %9.0f %9.0f %8.1f %10.1f %9.0f %9.0f\n",
               static_cast<long>(mesh.node_count()), static_cast<long>(a.rows()),
