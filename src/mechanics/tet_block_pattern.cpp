@@ -103,13 +103,18 @@ void TetBlockPattern::multiply(const std::vector<Mat3>& blocks, const VecX& v, V
   tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, node_count()),
                     [&](const tbb::blocked_range<Eigen::Index>& range) {
                       for (Eigen::Index i = range.begin(); i != range.end(); ++i) {
-                        Vec3 sum = Vec3::Zero();
-                        for (int k = row_begin(i); k < row_begin(i + 1); ++k) {
-                          sum += blocks[static_cast<size_t>(k)] * v.segment<3>(3 * column(k));
-                        }
-                        y.segment<3>(3 * i) = sum;
+                        y.segment<3>(3 * i) = multiply_row(blocks, v, i);
                       }
                     });
+}
+
+Vec3 TetBlockPattern::multiply_row(const std::vector<Mat3>& blocks, const VecX& v,
+                                   Eigen::Index i) const {
+  Vec3 sum = Vec3::Zero();
+  for (int k = row_begin(i); k < row_begin(i + 1); ++k) {
+    sum += blocks[static_cast<size_t>(k)] * v.segment<3>(3 * column(k));
+  }
+  return sum;
 }
 
 Eigen::SparseMatrix<double> TetBlockPattern::to_sparse(const std::vector<Mat3>& blocks) const {

@@ -364,11 +364,14 @@ StepStatus TetBody::free_motion(double h) {
   if (!dv_free.allFinite()) return StepStatus::not_finite;
   set_free_part(dv_free, dv);
 
-  // Reactions: what the core rows of A Δv = b lack, A Δv − b over the core nodes.
-  const VecX residual = system_times(dv, alpha, beta) - b;
+  // Reactions: what the core rows of A Δv = b lack, A Δv − b over the core nodes (those rows
+  // only: the same expression as system_times(), row by row).
   for (size_t c = 0; c < core_nodes_.size(); ++c) {
+    const Eigen::Index i = core_nodes_[c];
     core_reaction_impulses_.segment<3>(3 * static_cast<Eigen::Index>(c)) =
-        residual.segment<3>(3 * core_nodes_[c]);
+        (beta * pattern_.multiply_row(blocks_, dv, i) +
+         alpha * (masses_[i] * dv.segment<3>(3 * i))) -
+        b.segment<3>(3 * i);
   }
 
   velocities_ += Eigen::Map<const Mat3X>(dv.data(), 3, node_count());
@@ -419,11 +422,9 @@ void TetBody::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) {
   state_current_ = false;
   // The core rows of A Δv = Hᵀλ carry no constraint impulse (H has no core columns): the
   // driver supplies A_cf Δv_f = β K_cf Δv_f, the mass being diagonal.
-  VecX k_dv;
-  pattern_.multiply(blocks_, dv, k_dv);
   for (size_t c = 0; c < core_nodes_.size(); ++c) {
     core_reaction_impulses_.segment<3>(3 * static_cast<Eigen::Index>(c)) +=
-        last_beta_ * k_dv.segment<3>(3 * core_nodes_[c]);
+        last_beta_ * pattern_.multiply_row(blocks_, dv, core_nodes_[c]);
   }
 }
 
