@@ -91,6 +91,7 @@ void NodeGroupedRows::add_row(const SparseRowMatrix& h, Eigen::Index r) {
 }
 
 MatX RestCompliance::quadratic_form(const SparseRowMatrix& rows) {
+  assert(rows.cols() == size());
   NodeGroupedRows grouped;
   for (Eigen::Index r = 0; r < rows.rows(); ++r) grouped.add_row(rows, r);
   return quadratic_form(grouped);

@@ -228,8 +228,9 @@ StepStatus TetBody::solve_free_motion(const VecX& b_free, VecX& dv_free) {
   last_factorized_ = false;
   if (compliance_mode_ == ComplianceMode::exact) return factor_and_solve();
   // Ã⁻¹ preconditions this step's A (see the header). The start: the last two steps' Δv
-  // extrapolated linearly (Δv changes smoothly from step to step; measured on the paper's
-  // two-cell scene at 1e-5, 2.85 iterations against 3.10 from the last Δv alone).
+  // extrapolated linearly (Δv changes smoothly from step to step; measured on
+  // scenes/validation/accuracy_two_cells.toml at 1e-5: 2.85 iterations per body and step
+  // against 3.10 from the last Δv alone).
   const SparseUpper& a = system_.matrix();
   dv_free = last_free_velocity_change_;
   if (earlier_free_velocity_change_.size() == dv_free.size()) {
