@@ -76,38 +76,39 @@ const Case kCases[] = {
     {{5, 9, 6}, {9, 5, 13}, 1},  {{12, 10, 16}, {7, 7, 11}, 8},
 };
 
-TEST(SeparableBlur, EqualsTheDirectConvolutionSummedAlongZ) {
-  const RandomStream rng = RandomStream(11).child("direct");
+// Every case of kCases: a random kernel and volume from `rng`, blurred and summed along z by
+// SeparableBlur, against `reference(in, full kernel)` summed along z the same way.
+template <class Reference>
+void expect_every_case_matches(const RandomStream& rng, double tolerance, Reference reference) {
   for (std::size_t t = 0; t < std::size(kCases); ++t) {
     const Case& c = kCases[t];
     const SeparableKernel f = random_kernel(c.kernel, rng.child("kernel", t));
     const Volume in = random_volume(c.volume, rng.child("volume", t));
-    const Volume expected =
-        summed_along_z(test::direct_convolution(in, outer_product(f)), c.z_block);
+    const Volume expected = summed_along_z(reference(in, outer_product(f)), c.z_block);
     SeparableBlur blur(c.volume, f, c.z_block);
     Volume out;
     blur.blur_and_sum_z(in, out);
     ASSERT_EQ(out.dims(), expected.dims()) << "case " << t;
     EXPECT_TRUE(out.voxel_size_um().isApprox(Vec3(0.1, 0.2, 0.3 * c.z_block))) << "case " << t;
     EXPECT_EQ(out.origin_um(), in.origin_um());
-    EXPECT_LT(relative_difference(out, expected), 2e-6) << "case " << t;
+    EXPECT_LT(relative_difference(out, expected), tolerance) << "case " << t;
   }
 }
 
+TEST(SeparableBlur, EqualsTheDirectConvolutionSummedAlongZ) {
+  expect_every_case_matches(
+      RandomStream(11).child("direct"), 2e-6,
+      [](const Volume& in, const Volume& kernel) { return test::direct_convolution(in, kernel); });
+}
+
 TEST(SeparableBlur, EqualsTheFftPathSummedAlongZ) {
-  const RandomStream rng = RandomStream(12).child("fft");
-  for (std::size_t t = 0; t < std::size(kCases); ++t) {
-    const Case& c = kCases[t];
-    const SeparableKernel f = random_kernel(c.kernel, rng.child("kernel", t));
-    const Volume in = random_volume(c.volume, rng.child("volume", t));
-    FftConvolver fft(c.volume, outer_product(f));
-    Volume blurred;
-    fft.convolve(in, blurred);
-    SeparableBlur blur(c.volume, f, c.z_block);
-    Volume out;
-    blur.blur_and_sum_z(in, out);
-    EXPECT_LT(relative_difference(out, summed_along_z(blurred, c.z_block)), 1e-5) << "case " << t;
-  }
+  expect_every_case_matches(RandomStream(12).child("fft"), 1e-5,
+                            [](const Volume& in, const Volume& kernel) {
+                              FftConvolver fft(in.dims(), kernel);
+                              Volume blurred;
+                              fft.convolve(in, blurred);
+                              return blurred;
+                            });
 }
 
 TEST(SeparableBlur, APointGivesTheKernelsZSumsAtItsPlace) {
