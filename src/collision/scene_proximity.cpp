@@ -5,10 +5,15 @@
 namespace filosim {
 
 std::unique_ptr<ProximityLayer> make_scene_proximity(const Scene& scene, const Geometry& geometry) {
-  const CollisionClasses& classes = scene.effects.collisions;
-  if (!classes.any()) return nullptr;
-  auto layer =
-      std::make_unique<ProximityLayer>(ProximitySettings{scene.solver.alarm_distance_um, classes});
+  if (!scene.effects.collisions.any()) return nullptr;
+  return make_scene_proximity(
+      scene, geometry, ProximitySettings{scene.solver.alarm_distance_um, scene.effects.collisions});
+}
+
+std::unique_ptr<ProximityLayer> make_scene_proximity(const Scene& scene, const Geometry& geometry,
+                                                     const ProximitySettings& settings) {
+  const CollisionClasses& classes = settings.classes;
+  auto layer = std::make_unique<ProximityLayer>(settings);
   for (const CellGeometry& cell : geometry.cells) {
     layer->add_body(cell.label, cell.surface, cell.mesh.rest_positions);
   }

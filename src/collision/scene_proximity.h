@@ -14,6 +14,10 @@ namespace filosim {
 /// obstacle class is on, the scene's obstacles in file order and the walls (walls = true).
 /// Positions are the rest positions. Throws InputError for unreadable obstacle files.
 std::unique_ptr<ProximityLayer> make_scene_proximity(const Scene& scene, const Geometry& geometry);
+/// The same with other settings than the scene's (the start check queries only the obstacle
+/// class): obstacles and walls are added when settings.classes.obstacle is on.
+std::unique_ptr<ProximityLayer> make_scene_proximity(const Scene& scene, const Geometry& geometry,
+                                                     const ProximitySettings& settings);
 
 /// Component ids of make_scene_proximity's layer.
 inline int body_component(int cell_index) { return cell_index; }

@@ -15,6 +15,7 @@ filosim_add_module(geometry
     mesh_implicit.cpp
     mesh_import.cpp
     mesh_quality.cpp
+    obstacle_distance.cpp
     surface_extraction.cpp
     surface_normals.cpp
     surface_sampling.cpp

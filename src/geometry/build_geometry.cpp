@@ -54,6 +54,19 @@ Geometry build_geometry(const Scene& scene) {
   }
   Geometry g;
   ClearanceWorld world(scene.solver.contact_distance_um, scene.effects.collisions.self);
+  // Only obstacles that the run simulates hold filopodia off, so only those constrain the start.
+  if (scene.effects.mechanics && scene.effects.collisions.obstacle) {
+    for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+      if (const auto o = analytic_obstacle(scene.obstacles[i])) {
+        world.add_obstacle(static_cast<int>(i), *o);
+      }
+    }
+    if (scene.info.walls) {
+      for (const auto& wall : domain_walls(scene.info.domain_min_um, scene.info.domain_max_um)) {
+        world.add_obstacle(static_cast<int>(scene.obstacles.size()), wall);
+      }
+    }
+  }
   int next_label = 1;
   for (std::size_t k = 0; k < scene.cells.size(); ++k) {
     CellGeometry body = build_cell_body(scene, scene.cells[k]);

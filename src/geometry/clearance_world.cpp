@@ -64,11 +64,19 @@ std::optional<Conflict> ClearanceWorld::filopodium_conflict(int cell, const Mat3
     const double gap = chain_chain_gap(nodes, radius, c.nodes, c.radius, contact_);
     if (gap < contact_) return Conflict{Conflict::With::filopodium, c.cell, c.label, gap};
   }
+  for (const auto& [index, obstacle] : obstacles_) {
+    const double gap = chain_obstacle_gap(nodes, radius, obstacle);
+    if (gap < contact_) return Conflict{Conflict::With::obstacle, index, 0, gap};
+  }
   return std::nullopt;
 }
 
 void ClearanceWorld::add_filopodium(int cell, int label, const Mat3X& nodes, double radius) {
   chains_.push_back(Chain{cell, label, nodes, radius});
+}
+
+void ClearanceWorld::add_obstacle(int index, const AnalyticObstacle& obstacle) {
+  obstacles_.emplace_back(index, obstacle);
 }
 
 }  // namespace filosim

@@ -11,6 +11,7 @@
 
 #include "common/types.h"
 #include "geometry/clearance.h"
+#include "geometry/obstacle_distance.h"
 #include "geometry/surface.h"
 #include "geometry/tet_locator.h"
 #include "geometry/tet_mesh.h"
@@ -18,9 +19,10 @@
 namespace filosim {
 
 struct Conflict {
-  enum class With { body, filopodium, itself };
+  enum class With { body, filopodium, itself, obstacle };
   With with = With::body;
-  int cell = -1;        ///< 0-based index of the cell the obstacle belongs to
+  int cell = -1;        ///< 0-based index of the cell the obstacle belongs to; for With::obstacle
+                        ///< the obstacle's index in the scene (scene.obstacles.size(): a wall)
   int filopodium = 0;   ///< its label, for With::filopodium
   double gap_um = 0.0;  ///< the gap found (negative: interpenetration; −∞: containment)
 };
@@ -39,6 +41,9 @@ class ClearanceWorld {
   /// What a filopodium of cell `cell` (whose body was added) would conflict with.
   std::optional<Conflict> filopodium_conflict(int cell, const Mat3X& nodes, double radius) const;
   void add_filopodium(int cell, int label, const Mat3X& nodes, double radius);
+
+  /// An obstacle that filopodia are kept clear of; `index` is what Conflict::cell reports.
+  void add_obstacle(int index, const AnalyticObstacle& obstacle);
 
   double contact_distance() const { return contact_; }
 
@@ -59,6 +64,7 @@ class ClearanceWorld {
   bool own_body_;
   std::vector<std::unique_ptr<Body>> bodies_;
   std::vector<Chain> chains_;
+  std::vector<std::pair<int, AnalyticObstacle>> obstacles_;
 };
 
 }  // namespace filosim

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <sstream>
 
 #include "geometry/cell_body.h"
 #include "geometry/filopodium_builder.h"
@@ -16,10 +17,14 @@ struct Rejections {
   int itself = 0;
   std::map<int, int> by_cell;    // 0-based cell -> count (its body and its filopodia)
   std::map<int, int> filopodia;  // 0-based cell -> count (its filopodia only)
+  std::map<int, std::pair<int, double>> obstacles;  // obstacle index -> count, smallest gap
 
   void add(const Conflict& c) {
     if (c.with == Conflict::With::itself) {
       ++itself;
+    } else if (c.with == Conflict::With::obstacle) {
+      auto [it, added] = obstacles.emplace(c.cell, std::pair{1, c.gap_um});
+      if (!added) it->second = {it->second.first + 1, std::min(it->second.second, c.gap_um)};
     } else {
       ++by_cell[c.cell];
       if (c.with == Conflict::With::filopodium) ++filopodia[c.cell];
@@ -181,6 +186,15 @@ void CellPlacer::fail(const std::string& what, int tries, const Rejections& why,
       worst = n;
       worst_cell = c;
     }
+  }
+  for (const auto& [o, count_and_gap] : why.obstacles) {
+    std::ostringstream text;
+    text.precision(3);
+    text << "within contact distance of "
+         << (o < static_cast<int>(scene_.obstacles.size()) ? "obstacle " + std::to_string(o + 1)
+                                                           : std::string("the walls"))
+         << " (gap down to " << count_and_gap.second << " µm)";
+    add(count_and_gap.first, text.str());
   }
   std::vector<Diagnostic> d;
   d.push_back(

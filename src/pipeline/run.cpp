@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "collision/contact_vtk.h"
+#include "collision/start_clearance.h"
 #include "common/interrupt.h"
 #include "common/log.h"
 #include "common/progress.h"
@@ -66,6 +67,7 @@ Run::Run(const Scene& scene, const RunOptions& options, int threads)
   {
     ScopedStage stage(clock_, "geometry");
     geometry_ = build_geometry(scene);
+    check_obstacle_clearance(scene, geometry_);
   }
   if (scene.effects.mechanics) {
     sim_ = std::make_unique<Simulation>(scene, geometry_);
@@ -239,6 +241,8 @@ void run_pipeline(const Scene& scene, const RunOptions& options) {
   run.execute();
 }
 
-void check_scene_geometry(const Scene& scene) { build_geometry(scene); }
+void check_scene_geometry(const Scene& scene) {
+  check_obstacle_clearance(scene, build_geometry(scene));
+}
 
 }  // namespace filosim

@@ -6,10 +6,14 @@ target_link_libraries(filosim_app_test_process PUBLIC filosim_test_support)
 filosim_add_test_suite(app
   SOURCES test_cli.cpp
   LIBS filosim_app_test_process filosim_pipeline_test_scenes filosim::common)
+filosim_add_test_suite(app_scene_checks
+  SOURCES test_scene_checks.cpp
+  LIBS filosim_app_test_process filosim_pipeline_test_scenes ext::nlohmann_json)
 filosim_add_test_suite(app_runs
   SOURCES test_runs.cpp
   LIBS filosim_app_test_process filosim_pipeline_test_scenes filosim::scene filosim::io
        ext::nlohmann_json
   LABELS scene)
 add_dependencies(test_app filosim)
+add_dependencies(test_app_scene_checks filosim)
 add_dependencies(test_app_runs filosim)
