@@ -19,6 +19,7 @@ filosim_add_module(render
     psf_file.cpp
     psf_gaussian.cpp
     psf_support.cpp
+    segment_voxels.cpp
     separable_blur.cpp
     separable_kernel.cpp
     snr.cpp

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "geometry/closest_points.h"
+#include "render/segment_voxels.h"
 
 namespace filosim {
 namespace {
@@ -143,6 +144,9 @@ class Rasterizer {
     }
   }
 
+  // Two passes per segment (docs/outputs.md, ground truth): the voxels whose centres lie in
+  // the capsule, then the voxels of the centreline's walk that the first pass missed (a
+  // filopodium thinner than the voxel spacing can pass between voxel centres).
   void rasterize_filopodium(std::size_t f) {
     const FilopodiumGeometry& fil = g_.filopodia[f];
     const Mat3X& x = frame_.filopodium_positions[f];
@@ -153,22 +157,35 @@ class Rasterizer {
                                               a.cwiseMax(b) + Vec3::Constant(r));
       for_each_voxel(range, [&](int i, int j, int k) {
         const Vec3 p = centre(grid_, i, j, k);
-        const double axis = closest_segment_segment(p, p, a, b).distance;
-        if (axis > r) return;
-        const std::size_t v = index(i, j, k);
-        const auto depth = [&] { return tube_depth(fil, x, p); };
-        if (!claim(v, p, fil.cell, static_cast<int>(f), depth)) return;
-        if (body_of_[v] == fil.cell) return;  // inside its own body: not filopodium
-        const int other = masks_.filopodia[v];
-        if (other == fil.label) return;
-        if (other != 0) {
-          ++masks_.tie_voxels;
-          const std::size_t o = static_cast<std::size_t>(other - 1);
-          if (depth() <= tube_depth(g_.filopodia[o], frame_.filopodium_positions[o], p)) return;
-        }
-        masks_.filopodia[v] = static_cast<std::uint16_t>(fil.label);
+        if (closest_segment_segment(p, p, a, b).distance <= r) mark_filopodium(f, i, j, k);
+      });
+      for_each_voxel_on_segment(grid_, a, b, [&](int i, int j, int k) {
+        const Vec3 p = centre(grid_, i, j, k);
+        if (closest_segment_segment(p, p, a, b).distance > r) mark_filopodium(f, i, j, k);
       });
     }
+  }
+
+  // Voxel (i, j, k) is filopodium f's: its cell claims it in the cell mask (its depth, the
+  // radius minus the centre's distance to the centreline, is negative for a voxel taken for
+  // its centreline alone, so any body or tube that holds the centre wins the tie), and unless
+  // the centre lies in the cell's own body, the filopodium claims it in the filopodium mask.
+  void mark_filopodium(std::size_t f, int i, int j, int k) {
+    const FilopodiumGeometry& fil = g_.filopodia[f];
+    const Mat3X& x = frame_.filopodium_positions[f];
+    const Vec3 p = centre(grid_, i, j, k);
+    const std::size_t v = index(i, j, k);
+    const auto depth = [&] { return tube_depth(fil, x, p); };
+    if (!claim(v, p, fil.cell, static_cast<int>(f), depth)) return;
+    if (body_of_[v] == fil.cell) return;  // inside its own body: not filopodium
+    const int other = masks_.filopodia[v];
+    if (other == fil.label) return;
+    if (other != 0) {
+      ++masks_.tie_voxels;
+      const std::size_t o = static_cast<std::size_t>(other - 1);
+      if (depth() <= tube_depth(g_.filopodia[o], frame_.filopodium_positions[o], p)) return;
+    }
+    masks_.filopodia[v] = static_cast<std::uint16_t>(fil.label);
   }
 
   const Geometry& g_;

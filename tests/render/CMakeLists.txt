@@ -14,9 +14,11 @@ filosim_add_test_suite(render
     test_phantom.cpp
     test_psf.cpp
     test_psf_file.cpp
+    test_segment_voxels.cpp
     test_separable_blur.cpp
     test_separable_kernel.cpp
     test_snr.cpp
+    test_thin_filopodium_masks.cpp
     test_voxel_integration.cpp
   LIBS filosim::render filosim::io filosim_render_fixtures ext::tbb)
 
