@@ -40,6 +40,25 @@ void for_each_voxel(const VoxelRange& r, F&& f) {
       for (int i = r.lo.x(); i <= r.hi.x(); ++i) f(i, j, k);
 }
 
+// Whether barycentric coordinates (weights of a tetrahedron's last three vertices) lie in it.
+bool in_tetrahedron(const Vec3& b) { return b.minCoeff() >= 0.0 && b.sum() <= 1.0; }
+
+// Whether p lies in a cell's current body (in any of its tetrahedra).
+bool body_holds(const CellGeometry& cell, const Mat3X& x, const Vec3& p) {
+  const Mat4Xi& tets = cell.mesh.tets;
+  for (Eigen::Index t = 0; t < tets.cols(); ++t) {
+    const Vec3 x0 = x.col(tets(0, t));
+    Mat3 ds;
+    for (int a = 0; a < 3; ++a) ds.col(a) = x.col(tets(a + 1, t)) - x0;
+    const Vec3 lo = x0.cwiseMin((ds.colwise() + x0).rowwise().minCoeff());
+    const Vec3 hi = x0.cwiseMax((ds.colwise() + x0).rowwise().maxCoeff());
+    if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
+    if (!(std::abs(ds.determinant()) > 0.0)) continue;
+    if (in_tetrahedron(ds.inverse() * (p - x0))) return true;
+  }
+  return false;
+}
+
 // Depth of p inside a cell's body: its distance to the body's current surface.
 double body_depth(const CellGeometry& cell, const Mat3X& x, const Vec3& p) {
   double d = std::numeric_limits<double>::infinity();
@@ -136,7 +155,7 @@ class Rasterizer {
       for_each_voxel(centres_within(grid_, lo, hi), [&](int i, int j, int k) {
         const Vec3 p = centre(grid_, i, j, k);
         const Vec3 b = inverse * (p - x0);
-        if (b.minCoeff() < 0.0 || b.sum() > 1.0) return;
+        if (!in_tetrahedron(b)) return;
         const std::size_t v = index(i, j, k);
         body_of_[v] = static_cast<std::uint16_t>(label);
         claim(v, p, label, kBody, [&] { return body_depth(cell, x, p); });
@@ -164,20 +183,31 @@ class Rasterizer {
         if (closest_segment_segment(p, p, a, b).distance > r) mark_filopodium(f, i, j, k);
       });
     }
+    // The tip's voxel is the filopodium's wherever the tip lies outside its body, even where
+    // the body holds the voxel's centre: a filopodium that reaches out of its body by less
+    // than the voxel spacing is still in the filopodium mask.
+    const Vec3 tip = x.col(x.cols() - 1);
+    const std::int64_t v = grid_.voxel_of(tip.x(), tip.y(), tip.z());
+    const auto c = static_cast<std::size_t>(fil.cell - 1);
+    if (v < 0 || body_holds(g_.cells[c], frame_.body_positions[c], tip)) return;
+    const std::int64_t nx = grid_.size.x(), ny = grid_.size.y();
+    mark_filopodium(f, static_cast<int>(v % nx), static_cast<int>(v / nx % ny),
+                    static_cast<int>(v / (nx * ny)), true);
   }
 
   // Voxel (i, j, k) is filopodium f's: its cell claims it in the cell mask (its depth, the
   // radius minus the centre's distance to the centreline, is negative for a voxel taken for
   // its centreline alone, so any body or tube that holds the centre wins the tie), and unless
-  // the centre lies in the cell's own body, the filopodium claims it in the filopodium mask.
-  void mark_filopodium(std::size_t f, int i, int j, int k) {
+  // the centre lies in the cell's own body (the tip's voxel excepted), the filopodium claims it
+  // in the filopodium mask.
+  void mark_filopodium(std::size_t f, int i, int j, int k, bool tip = false) {
     const FilopodiumGeometry& fil = g_.filopodia[f];
     const Mat3X& x = frame_.filopodium_positions[f];
     const Vec3 p = centre(grid_, i, j, k);
     const std::size_t v = index(i, j, k);
     const auto depth = [&] { return tube_depth(fil, x, p); };
     if (!claim(v, p, fil.cell, static_cast<int>(f), depth)) return;
-    if (body_of_[v] == fil.cell) return;  // inside its own body: not filopodium
+    if (!tip && body_of_[v] == fil.cell) return;  // inside its own body: not filopodium
     const int other = masks_.filopodia[v];
     if (other == fil.label) return;
     if (other != 0) {

@@ -1,5 +1,6 @@
 // Ground-truth masks: fidelity against the mesh's own volume, filopodium voxels near their
-// centrelines, one owner per voxel, and the tie rule.
+// centrelines, one owner per voxel, the tie rule, and the tip's voxel of a filopodium that
+// reaches out of its body by less than a voxel. (Thin filopodia: test_thin_filopodium_masks.cpp.)
 #include <gtest/gtest.h>
 
 #include <set>
@@ -87,6 +88,33 @@ TEST(LabelRaster, TwoCellsOverlappingByAVoxelKeepOneOwnerEach) {
   for (int i = 0; i < 20; ++i) {
     const int label = m.cells[static_cast<std::size_t>(gr.linear_index(i, 5, 5))];
     EXPECT_EQ(label, i < 10 ? 1 : 2) << "column " << i;
+  }
+}
+
+// The paper's voxel (0.126 x 0.126 x 1.0 um) and a body whose top, z = 5.6 um, lies above the
+// centres z = 5.5 of its voxel layer: a filopodium whose tip is 0.1 um out of the body has no
+// voxel centre outside it, and gets its tip's voxel; one whose tip stays inside gets nothing.
+TEST(LabelRaster, AFilopodiumReachingOutByLessThanAVoxelKeepsItsTipsVoxel) {
+  VoxelGridGeometry paper = grid(Vec3::Zero(), 0.126, Vec3i(40, 40, 8));
+  paper.voxel_size_um.z() = 1.0;
+  for (const double tip_z : {5.7, 5.5}) {
+    Geometry g;
+    g.cells.push_back(
+        cell_with_surface(1, test::box_mesh(Vec3(1, 1, 1), Vec3(4, 4, 5.6), Vec3i(3, 3, 4))));
+    const Vec3 tip(2.8, 2.5, tip_z);
+    g.filopodia.push_back(
+        test::make_filopodium(1, 1, 0, test::straight_nodes(Vec3(2.5, 2.5, 4.2), tip, 4), 0.1));
+    const LabelMasks m = rasterize_labels(g, rest_frame(g), paper);
+    long voxels = 0;
+    for (auto l : m.filopodia.values()) voxels += l == 1;
+    const auto tip_voxel = static_cast<std::size_t>(paper.voxel_of(tip.x(), tip.y(), tip.z()));
+    if (tip_z > 5.6) {
+      EXPECT_EQ(voxels, 1);
+      EXPECT_EQ(m.filopodia[tip_voxel], 1);
+    } else {
+      EXPECT_EQ(voxels, 0);  // inside its body: all of it is body
+    }
+    EXPECT_EQ(m.cells[tip_voxel], 1);
   }
 }
 
