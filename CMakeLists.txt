@@ -45,8 +45,7 @@ if(FILOSIM_SANITIZE)
 endif()
 
 # The modules, in dependency order (ARCHITECTURE.md, "Modules"): nothing reaches upward.
-# rigid/ (Bullet's rigid-body baseline) joins the list with its own issue.
-set(FILOSIM_MODULES common scene geometry mechanics collision sim render io pipeline)
+set(FILOSIM_MODULES common scene geometry mechanics collision sim rigid render io pipeline)
 foreach(module IN LISTS FILOSIM_MODULES)
   add_subdirectory(src/${module})
 endforeach()
