@@ -24,7 +24,8 @@ const char* kUsage =
     R"(filosim: synthetic 3D time-lapse microscopy of interacting motile cells with filopodia
 
 usage:
-  filosim run SCENE -o OUT [--threads N] [--quiet]   simulate SCENE, write the outputs into OUT
+  filosim run SCENE -o OUT [--threads N] [--engine fem|rigid] [--quiet]
+                                                     simulate SCENE, write the outputs into OUT
   filosim validate SCENE                             check SCENE, print it resolved (internal units)
   filosim help [COMMAND]                             this text, or a command's options
   filosim --version
@@ -49,6 +50,8 @@ Command run_command() {
       "output,o", po::value<std::string>()->required(),
       "output folder (created; an earlier filosim run in it is replaced)")(
       "threads", po::value<int>(), "worker threads, 0 = all cores (default: solver.threads)")(
+      "engine", po::value<std::string>(),
+      "mechanics engine, fem or rigid (default: solver.engine)")(
       "quiet,q", po::bool_switch(), "only warnings and errors; no progress bar")(
       "help,h", po::bool_switch(), "this help");
   c.positional.add("scene", 1);
@@ -75,18 +78,9 @@ void print_warnings(const filosim::Scene& scene) {
   }
 }
 
-int run(const std::vector<std::string>& args) {
-  const Command c = run_command();
-  po::variables_map vm = parse(c, args);
-  if (vm["help"].as<bool>()) {
-    std::cout << c.options;
-    return kOk;
-  }
-  po::notify(vm);
-  const bool quiet = vm["quiet"].as<bool>();
-  if (quiet) filosim::set_log_level(filosim::LogLevel::warning);
-  const filosim::Scene scene = filosim::load_scene(vm["scene"].as<std::string>());
-  print_warnings(scene);
+// The run options of the command line: output folder, threads, quiet.
+filosim::RunOptions run_options(const po::variables_map& vm) {
+  if (vm["quiet"].as<bool>()) filosim::set_log_level(filosim::LogLevel::warning);
   filosim::RunOptions options;
   options.output_folder = vm["output"].as<std::string>();
   if (vm.count("threads")) {
@@ -95,7 +89,29 @@ int run(const std::vector<std::string>& args) {
     }
     options.threads = vm["threads"].as<int>();
   }
-  options.progress = !quiet && filosim::Progress::stderr_is_terminal();
+  options.progress = !vm["quiet"].as<bool>() && filosim::Progress::stderr_is_terminal();
+  return options;
+}
+
+int run(const std::vector<std::string>& args) {
+  const Command c = run_command();
+  po::variables_map vm = parse(c, args);
+  if (vm["help"].as<bool>()) {
+    std::cout << c.options;
+    return kOk;
+  }
+  po::notify(vm);
+  const filosim::RunOptions options = run_options(vm);
+  filosim::Scene scene = filosim::load_scene(vm["scene"].as<std::string>());
+  print_warnings(scene);
+  if (vm.count("engine")) {
+    const std::string& engine = vm["engine"].as<std::string>();
+    if (engine != "fem" && engine != "rigid") {
+      throw filosim::InputError({"", 0, 0, "--engine"},
+                                "expected \"fem\" or \"rigid\", found \"" + engine + "\"");
+    }
+    scene.solver.engine = engine == "rigid" ? filosim::Engine::rigid : filosim::Engine::fem;
+  }
   filosim::run_pipeline(scene, options);
   return kOk;
 }
@@ -135,7 +151,8 @@ int dispatch(int argc, char** argv) {
     } else if (rest.size() == 1 && rest[0] == "validate") {
       std::cout << validate_command().options;
     } else {
-      std::cerr << "filosim: no help on '" << rest[0] << "': the commands are run and validate\n";
+      std::cerr << "filosim: no help on '" << rest[0]
+                << "': the commands are run and validate\n";
       return kBadInput;
     }
     return kOk;

@@ -15,15 +15,16 @@
 #include "io/atomic_file.h"
 #include "pipeline/internal/image_sink.h"
 #include "pipeline/internal/label_sink.h"
+#include "pipeline/internal/mechanics_engine.h"
 #include "pipeline/internal/mechanics_log.h"
 #include "pipeline/internal/mesh_sink.h"
 #include "pipeline/internal/previews.h"
+#include "pipeline/internal/run_observer.h"
 #include "pipeline/internal/run_report.h"
 #include "pipeline/output_folder.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/stage_plan.h"
 #include "scene/writer.h"
-#include "sim/simulation.h"
 
 namespace filosim {
 namespace {
@@ -33,7 +34,7 @@ using namespace pipeline_internal;
 // The stages of one run, built from the plan: a stage that is not planned is never made.
 class Run {
  public:
-  Run(const Scene& scene, const RunOptions& options, int threads);
+  Run(const Scene& scene, const RunOptions& options, int threads, RunObserver* observer);
   void execute();
 
  private:
@@ -48,11 +49,12 @@ class Run {
   const Scene& scene_;
   const RunOptions& options_;
   int threads_;
+  RunObserver* observer_;
   std::vector<std::string> plan_;
   StageClock clock_;
   Stopwatch total_;
   Geometry geometry_;
-  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<MechanicsEngine> sim_;
   std::unique_ptr<RunContext> context_;
   std::unique_ptr<MechanicsLog> log_;
   std::unique_ptr<LabelSink> labels_;
@@ -61,16 +63,21 @@ class Run {
   std::unique_ptr<Progress> progress_;
 };
 
-Run::Run(const Scene& scene, const RunOptions& options, int threads)
-    : scene_(scene), options_(options), threads_(threads), plan_(plan_stages(scene)) {
+Run::Run(const Scene& scene, const RunOptions& options, int threads, RunObserver* observer)
+    : scene_(scene),
+      options_(options),
+      threads_(threads),
+      observer_(observer),
+      plan_(plan_stages(scene)) {
   for (const auto& s : plan_) clock_.declare(s);
   {
     ScopedStage stage(clock_, "geometry");
     geometry_ = build_geometry(scene);
     check_obstacle_clearance(scene, geometry_);
   }
+  if (observer_) observer_->start(geometry_);
   if (scene.effects.mechanics) {
-    sim_ = std::make_unique<Simulation>(scene, geometry_);
+    sim_ = make_mechanics_engine(scene, geometry_);
   }
   context_ =
       std::make_unique<RunContext>(RunContext{scene, geometry_, options.output_folder, clock_});
@@ -96,6 +103,7 @@ void Run::advance_to(int index) {
     check_interrupt();
     const StepRecord& r = sim_->step();
     log_->step(r);
+    if (observer_) observer_->step(r);
     progress_->update(index - 1, "step " + std::to_string(r.step) + "/" + std::to_string(steps));
   }
   log_->frame_contacts(index, sim_->contact_pairs());
@@ -128,6 +136,7 @@ void Run::consume(const Frame& f) {
     }
     meshes_->consume(f, driven, stress);
   }
+  if (observer_) observer_->frame(f, labels_ ? labels_->last_cell_mask() : nullptr);
 }
 
 void Run::execute() {
@@ -197,20 +206,8 @@ nlohmann::json Run::report(bool complete, int frames_done) {
   r["stages"] = stage_report(clock_);
   nlohmann::json mesh = mesh_report(geometry_);
   if (sim_) {
-    const Relaxation relaxation = sim_->relaxation();
-    for (std::size_t c = 0; c < geometry_.cells.size(); ++c) {
-      mesh["cells"][c]["core_nodes"] = sim_->core_nodes(static_cast<int>(c)).size();
-      mesh["cells"][c]["mass_floored_nodes"] = sim_->mass_floored_nodes(static_cast<int>(c));
-      add_mode_report(mesh["cells"][c], relaxation.body_floor_scales[c], relaxation.body_modes[c]);
-    }
-    for (std::size_t f = 0; f < geometry_.filopodia.size(); ++f) {
-      mesh["filopodia"][f]["mass_floored_nodes"] =
-          sim_->mass_floored_nodes_of_filopodium(static_cast<int>(f));
-      add_mode_report(mesh["filopodia"][f], relaxation.filopodium_floor_scales[f],
-                      relaxation.filopodium_modes[f]);
-    }
     r["mechanics"] = mechanics_report(sim_->totals());
-    r["relaxation"] = relaxation_report(relaxation);
+    sim_->add_report(r, mesh);
   }
   r["mesh"] = mesh;
   nlohmann::json images = images_ ? images_->images_report() : nlohmann::json::object();
@@ -231,13 +228,18 @@ void Run::write_report(bool complete, int frames_done, const std::optional<std::
 }  // namespace
 
 void run_pipeline(const Scene& scene, const RunOptions& options) {
+  pipeline_internal::run_scene(scene, options, nullptr);
+}
+
+void pipeline_internal::run_scene(const Scene& scene, const RunOptions& options,
+                                  RunObserver* observer) {
   // A bad -o is bad input: said now, not after the geometry is built.
   check_output_folder(options.output_folder);
   const int requested = options.threads.value_or(scene.solver.threads);
   const int threads = requested > 0 ? requested : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<std::size_t>(threads));
-  Run run(scene, options, threads);
+  Run run(scene, options, threads, observer);
   run.execute();
 }
 

@@ -22,8 +22,11 @@ std::vector<std::string> plan_stages(const Scene& s) {
   if (e.mechanics) {
     plan.push_back("mechanics.dynamics");
     if (e.collisions.any()) plan.push_back("mechanics.detection");
-    // Rows exist when filopodia are attached to bodies or contacts can occur.
-    if (e.collisions.any() || scene_has_filopodia(s)) plan.push_back("mechanics.response");
+    // Rows exist when filopodia are attached to bodies or contacts can occur. The rigid engine
+    // has no response stage of its own: Bullet's substeps (mechanics.dynamics) detect and
+    // resolve contacts together, and mechanics.detection is its penetration measurement.
+    const bool rows = e.collisions.any() || scene_has_filopodia(s);
+    if (rows && s.solver.engine == Engine::fem) plan.push_back("mechanics.response");
   }
   // The texture is made only for an output that uses it.
   const bool fluorescence = e.texture && (o.images || o.phantom);

@@ -203,8 +203,9 @@ std::string write_resolved_scene(const Scene& s) {
       << "\n";
   effects(out, s.effects);
   const SolverSettings& v = s.solver;
-  out << "\n[solver]\nengine = \"fem\"\ntolerance = " << num(v.tolerance)
-      << "\nmax_iterations = " << v.max_iterations << "\nwarm_start = " << boolean(v.warm_start)
+  out << "\n[solver]\nengine = \"" << (v.engine == Engine::rigid ? "rigid" : "fem")
+      << "\"\ntolerance = " << num(v.tolerance) << "\nmax_iterations = " << v.max_iterations
+      << "\nwarm_start = " << boolean(v.warm_start)
       << "\nalarm_distance = " << q(v.alarm_distance_um, Dimension::length)
       << "\ncontact_distance = " << q(v.contact_distance_um, Dimension::length)
       << "\ncompliance = \"" << (v.compliance == ComplianceMode::exact ? "exact" : "warped")

@@ -158,8 +158,7 @@ const Case kCases[] = {
      "[[obstacle]]\nshape = \"plane\"\npoint = [\"0 um\", \"0 um\", \"0 um\"]\nnormal = [0, 0, 1]\n"
      "radius = \"2 um\"\n",
      20, "obstacle[1].radius", "does not apply to shape = \"plane\""},
-    {"rigid_engine_not_yet", 0, "", "[solver]\nengine = \"rigid\"\n", 17, "solver.engine",
-     "not available"},
+    {"unknown_engine", 0, "", "[solver]\nengine = \"soft\"\n", 17, "solver.engine", "expected"},
     {"wrong_format_version", 1, "format = 2", "", 1, "format", "version 1"},
     {"toml_syntax_error", 0, "", "[scene\n", 16, "", "TOML syntax error"},
 };

@@ -40,7 +40,7 @@ nlohmann::json run_header(const RunContext& c, int threads) {
           {"scene", scene},
           {"seed", c.scene.info.seed},
           {"threads", threads},
-          {"engine", "fem"},
+          {"engine", c.scene.solver.engine == Engine::rigid ? "rigid" : "fem"},
           {"provenance", provenance_json},
           {"effects", effects(c.scene.effects)}};
 }

@@ -78,11 +78,7 @@ void read_solver(TableReader& root, Scene& scene) {
   TableReader t = root.table("solver");
   SolverSettings& s = scene.solver;
   if (auto engine = t.choice("engine", {"fem", "rigid"})) {
-    if (*engine == "rigid") {
-      t.error("engine",
-              "\"rigid\" (the Bullet rigid-body baseline) is not available in this version of "
-              "filosim; use \"fem\"");
-    }
+    s.engine = *engine == "rigid" ? Engine::rigid : Engine::fem;
   }
   s.tolerance = positive_quantity(t, "tolerance", Dimension::dimensionless, 1e-6);
   s.max_iterations = integer_at_least(t, "max_iterations", 1000, 1);

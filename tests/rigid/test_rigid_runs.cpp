@@ -1,0 +1,150 @@
+// The rigid engine through the command line: every scene of scenes/paper/ (cut to the frames
+// where contacts begin) and scenes/examples/ runs with `--engine rigid` and writes the same
+// outputs as the FEM engine; two rigid cells driven into each other report, per frame, the
+// interpenetration that an independent audit of their exported meshes finds, and cannot
+// flatten: they lag their trajectories instead.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "scene_cut.h"
+#include "support/run_outputs.h"
+
+namespace filosim::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSource = FILOSIM_SOURCE_DIR;
+const fs::path kWork = fs::path(FILOSIM_BINARY_DIR) / "tests" / "rigid";
+
+int run(const std::string& args) {
+  const std::string command =
+      std::string("\"") + FILOSIM_EXECUTABLE + "\" " + args + " --quiet --threads 1";
+  return std::system(command.c_str());
+}
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+std::vector<std::vector<std::string>> read_csv(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// The keys run.json's "mechanics" has for either engine (docs/outputs.md).
+const std::set<std::string> kMechanicsKeys = {"steps",
+                                              "contacts_total",
+                                              "max_penetration_um",
+                                              "max_attachment_error_um",
+                                              "pgs_iterations_mean",
+                                              "pgs_iterations_max",
+                                              "steps_at_max_iterations",
+                                              "infeasible_steps",
+                                              "epa_contacts",
+                                              "body_cg_iterations_mean",
+                                              "body_factorizations"};
+
+struct SceneCase {
+  const char* path;  ///< under scenes/
+  /// Paper scenes: the frames where the contacts begin, as tests/scenes cuts them
+  /// (scene_cut.h); frames = 0: the whole scene.
+  CutSpec cut = {.first_frame = 0, .frames = 0, .threads = 1};
+};
+
+void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.path; }
+
+class RigidScene : public ::testing::TestWithParam<SceneCase> {};
+
+TEST_P(RigidScene, RunsThroughTheCliWithTheSameOutputs) {
+  const SceneCase& c = GetParam();
+  const fs::path stem = fs::path(c.path).stem();
+  const fs::path work = kWork / stem;
+  fs::path scene = kSource / "scenes" / c.path;
+  if (c.cut.frames > 0) scene = write_scene_cut(scene, work, c.cut);
+  const fs::path out = work / "out";
+  ASSERT_EQ(run("run \"" + scene.string() + "\" -o \"" + out.string() + "\" --engine rigid"), 0);
+
+  const nlohmann::json r = read_json(out / "run.json");
+  EXPECT_EQ(r["engine"], "rigid");
+  EXPECT_TRUE(r["complete"].get<bool>());
+  if (!r.contains("mechanics")) return;  // a scene without mechanics (static texture)
+  std::set<std::string> keys;
+  for (const auto& [k, v] : r["mechanics"].items()) keys.insert(k);
+  EXPECT_EQ(keys, kMechanicsKeys);
+  EXPECT_TRUE(r.contains("rigid"));
+  const auto steps = read_csv(out / "steps.csv");
+  ASSERT_GE(steps.size(), 2u);
+  EXPECT_EQ(steps[0].front(), "step");
+  EXPECT_EQ(steps[0].size(), 15u);
+  EXPECT_EQ(std::stol(steps.back()[0]), r["mechanics"]["steps"].get<long>());
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperAndExamples, RigidScene,
+                         ::testing::Values(SceneCase{"paper/two_cells.toml", {35, 8, 1}},
+                                           SceneCase{"paper/three_cells.toml", {26, 10, 1}},
+                                           SceneCase{"examples/leaving_cell.toml"},
+                                           SceneCase{"examples/one_cell.toml"},
+                                           SceneCase{"examples/static_texture.toml"},
+                                           SceneCase{"examples/two_cells_touching.toml"}));
+
+Vec3 mean_of_cell(const AuditFrame& f, int cell) {
+  for (const AuditBody& b : f.bodies) {
+    if (b.cell == cell) return b.nodes.rowwise().mean();
+  }
+  ADD_FAILURE() << "no cell " << cell;
+  return Vec3::Zero();
+}
+
+TEST(RigidCells, DrivenIntoEachOtherReportTheirInterpenetrationAndLag) {
+  // The scene drives the cores 1 µm closer than touching by frame 10 (its comments): the FEM
+  // bodies flatten, rigid ones cannot.
+  const fs::path out = kWork / "touching" / "out";
+  ASSERT_EQ(run("run \"" + (kSource / "scenes/examples/two_cells_touching.toml").string() +
+                "\" -o \"" + out.string() + "\" --engine rigid"),
+            0);
+  const auto audit = audit_run(out);
+  const auto steps = read_csv(out / "steps.csv");
+  const int steps_per_frame = 10;
+  double deepest_reported = 0.0;
+  for (const FrameAudit& frame : audit) {
+    if (frame.frame == 0) continue;
+    // What the engine reported for the step that ends this frame (steps.csv column 7).
+    const double reported =
+        std::stod(steps[static_cast<std::size_t>(frame.frame * steps_per_frame)][7]);
+    double audited = 0.0;
+    for (const PairSeparation& p : frame.pairs) audited = std::max(audited, -p.distance_um);
+    EXPECT_NEAR(reported, audited, 2e-3) << "frame " << frame.frame;
+    deepest_reported = std::max(deepest_reported, reported);
+  }
+  // They stay (almost) apart…
+  const Deepest d = deepest_penetration(audit);
+  EXPECT_GT(d.distance_um, -0.05) << "frame " << d.frame << ", " << d.a << " / " << d.b;
+  // …so each lags its trajectory by about half the 1 µm the bodies cannot give.
+  const AuditFrame first = read_mesh_frame(out, 0), last = read_mesh_frame(out, 10);
+  const double shift1 = (mean_of_cell(last, 1) - mean_of_cell(first, 1)).x();
+  const double shift2 = (mean_of_cell(last, 2) - mean_of_cell(first, 2)).x();
+  std::cout << "cores moved " << shift1 << " and " << shift2 << " um of 1.5 um; deepest "
+            << "penetration reported " << deepest_reported << " um\n";
+  EXPECT_LT(shift1, 1.5 - 0.4);
+  EXPECT_GT(shift2, -1.5 + 0.4);
+  const nlohmann::json r = read_json(out / "run.json");
+  EXPECT_NEAR(r["mechanics"]["max_penetration_um"].get<double>(), deepest_reported, 0.02);
+}
+
+}  // namespace
+}  // namespace filosim::test
