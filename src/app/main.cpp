@@ -1,4 +1,5 @@
-// The filosim command line: `filosim run`, `filosim validate`, help and version.
+// The filosim command line: `filosim run`, `filosim compare`, `filosim validate`, help and
+// version.
 #include <boost/program_options.hpp>
 
 #include <iostream>
@@ -26,6 +27,7 @@ const char* kUsage =
 usage:
   filosim run SCENE -o OUT [--threads N] [--engine fem|rigid] [--quiet]
                                                      simulate SCENE, write the outputs into OUT
+  filosim compare SCENE -o OUT [--threads N]         run SCENE with both engines, compare them
   filosim validate SCENE                             check SCENE, print it resolved (internal units)
   filosim help [COMMAND]                             this text, or a command's options
   filosim --version
@@ -58,6 +60,18 @@ Command run_command() {
   return c;
 }
 
+Command compare_command() {
+  Command c{po::options_description("filosim compare SCENE -o OUT [options]"), {}};
+  c.options.add_options()("scene", po::value<std::string>()->required(), "the scene file (TOML)")(
+      "output,o", po::value<std::string>()->required(),
+      "output folder: OUT/fem and OUT/rigid hold the two runs, OUT/compare.md the comparison")(
+      "threads", po::value<int>(), "worker threads, 0 = all cores (default: solver.threads)")(
+      "quiet,q", po::bool_switch(), "only warnings and errors; no progress bar")(
+      "help,h", po::bool_switch(), "this help");
+  c.positional.add("scene", 1);
+  return c;
+}
+
 Command validate_command() {
   Command c{po::options_description("filosim validate SCENE"), {}};
   c.options.add_options()("scene", po::value<std::string>()->required(), "the scene file (TOML)")(
@@ -78,7 +92,7 @@ void print_warnings(const filosim::Scene& scene) {
   }
 }
 
-// The run options of the command line: output folder, threads, quiet.
+// The options run and compare share: output folder, threads, quiet.
 filosim::RunOptions run_options(const po::variables_map& vm) {
   if (vm["quiet"].as<bool>()) filosim::set_log_level(filosim::LogLevel::warning);
   filosim::RunOptions options;
@@ -116,6 +130,21 @@ int run(const std::vector<std::string>& args) {
   return kOk;
 }
 
+int compare(const std::vector<std::string>& args) {
+  const Command c = compare_command();
+  po::variables_map vm = parse(c, args);
+  if (vm["help"].as<bool>()) {
+    std::cout << c.options;
+    return kOk;
+  }
+  po::notify(vm);
+  const filosim::RunOptions options = run_options(vm);
+  const filosim::Scene scene = filosim::load_scene(vm["scene"].as<std::string>());
+  print_warnings(scene);
+  filosim::compare_engines(scene, options);
+  return kOk;
+}
+
 int validate(const std::vector<std::string>& args) {
   const Command c = validate_command();
   po::variables_map vm = parse(c, args);
@@ -148,16 +177,19 @@ int dispatch(int argc, char** argv) {
       std::cout << kUsage;
     } else if (rest.size() == 1 && rest[0] == "run") {
       std::cout << run_command().options;
+    } else if (rest.size() == 1 && rest[0] == "compare") {
+      std::cout << compare_command().options;
     } else if (rest.size() == 1 && rest[0] == "validate") {
       std::cout << validate_command().options;
     } else {
       std::cerr << "filosim: no help on '" << rest[0]
-                << "': the commands are run and validate\n";
+                << "': the commands are run, compare and validate\n";
       return kBadInput;
     }
     return kOk;
   }
   if (command == "run") return run(rest);
+  if (command == "compare") return compare(rest);
   if (command == "validate") return validate(rest);
   std::cerr << "filosim: unknown command '" << command << "'\n\n" << kUsage;
   return kBadInput;

@@ -20,6 +20,12 @@ struct RunOptions {
 /// (the files written so far are complete).
 void run_pipeline(const Scene& scene, const RunOptions& options);
 
+/// `filosim compare`: runs the scene with both engines (solver.engine = "fem" and "rigid") into
+/// output_folder/fem and output_folder/rigid, then writes output_folder/compare.md,
+/// compare.json and the plots and previews of docs/outputs.md, "Comparing the engines".
+/// Throws as run_pipeline does.
+void compare_engines(const Scene& scene, const RunOptions& options);
+
 /// What `filosim validate` adds to the loader's checks: the geometry is built (meshes read,
 /// cells placed, filopodia fitted), so geometric errors are reported before a run.
 void check_scene_geometry(const Scene& scene);

@@ -2,7 +2,7 @@
 // where contacts begin) and scenes/examples/ runs with `--engine rigid` and writes the same
 // outputs as the FEM engine; two rigid cells driven into each other report, per frame, the
 // interpenetration that an independent audit of their exported meshes finds, and cannot
-// flatten: they lag their trajectories instead.
+// flatten: they lag their trajectories instead; `filosim compare` writes all its files.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -144,6 +144,55 @@ TEST(RigidCells, DrivenIntoEachOtherReportTheirInterpenetrationAndLag) {
   EXPECT_GT(shift2, -1.5 + 0.4);
   const nlohmann::json r = read_json(out / "run.json");
   EXPECT_NEAR(r["mechanics"]["max_penetration_um"].get<double>(), deepest_reported, 0.02);
+}
+
+TEST(Compare, WritesBothRunsTheTablesPlotsAndPreview) {
+  const fs::path out = kWork / "compare";
+  fs::remove_all(out);
+  ASSERT_EQ(run("compare \"" + (kSource / "scenes/examples/two_cells_touching.toml").string() +
+                "\" -o \"" + out.string() + "\""),
+            0);
+  for (const char* file : {"compare.md", "compare.json", "penetration.png", "time.png",
+                           "preview_10.png", "fem/run.json", "rigid/run.json"}) {
+    EXPECT_TRUE(fs::is_regular_file(out / file)) << file;
+    if (fs::is_regular_file(out / file)) {
+      EXPECT_GT(fs::file_size(out / file), 100u) << file;
+    }
+  }
+  EXPECT_EQ(read_json(out / "fem" / "run.json")["engine"], "fem");
+  EXPECT_EQ(read_json(out / "rigid" / "run.json")["engine"], "rigid");
+  const nlohmann::json c = read_json(out / "compare.json");
+  const int frames = 11;
+  for (const char* engine : {"fem", "rigid"}) {
+    for (const char* key :
+         {"deepest_penetration_um", "mean_penetration_um", "core_lag_max_um",
+          "tip_displacement_max_um", "contacts_per_step_mean", "total_force_per_step_mean_pn",
+          "wall_seconds_total", "wall_seconds_mechanics"}) {
+      EXPECT_TRUE(c["engines"][engine][key].is_number()) << engine << " " << key;
+    }
+    EXPECT_EQ(c["per_frame"][engine]["penetration_um"].size(), static_cast<std::size_t>(frames));
+  }
+  EXPECT_TRUE(c["ratio_fem_over_rigid"].contains("wall_seconds_total"));
+  // The FEM cores follow their trajectories; the rigid cells, pressed together, lag.
+  EXPECT_LT(c["engines"]["fem"]["core_lag_max_um"].get<double>(), 1e-9);
+  EXPECT_GT(c["engines"]["rigid"]["core_lag_max_um"].get<double>(), 0.3);
+  // Frame 0 is the same geometry in both; pressed, the masks differ.
+  const auto& jaccard = c["per_frame"]["mask_jaccard"];
+  ASSERT_EQ(jaccard.size(), static_cast<std::size_t>(frames));
+  EXPECT_DOUBLE_EQ(jaccard[0].get<double>(), 1.0);
+  EXPECT_LT(jaccard[10].get<double>(), 0.99);
+  EXPECT_GT(jaccard[10].get<double>(), 0.5);
+  const std::string md = read_text(out / "compare.md");
+  EXPECT_NE(md.find("| measure | fem | rigid | fem/rigid |"), std::string::npos);
+  // A second comparison into the same folder replaces the first; a folder of other files is
+  // refused (exit code 2) and left alone.
+  const fs::path other = kWork / "not_a_comparison";
+  fs::create_directories(other);
+  std::ofstream(other / "notes.txt") << "keep me\n";
+  EXPECT_NE(run("compare \"" + (kSource / "scenes/examples/leaving_cell.toml").string() +
+                "\" -o \"" + other.string() + "\" 2>/dev/null"),
+            0);
+  EXPECT_TRUE(fs::exists(other / "notes.txt"));
 }
 
 }  // namespace
