@@ -11,7 +11,8 @@ Walk plan_walk(const VoxelGridGeometry& grid, const Vec3& a, const Vec3& b) {
   if (!a.allFinite() || !b.allFinite() || (grid.size.array() <= 0).any()) return w;
   // In index coordinates voxel i spans [i, i + 1) and the grid [0, size).
   const Vec3 u = (a - grid.origin_um).cwiseQuotient(grid.voxel_size_um);
-  const Vec3 d = (b - grid.origin_um).cwiseQuotient(grid.voxel_size_um) - u;
+  const Vec3 v = (b - grid.origin_um).cwiseQuotient(grid.voxel_size_um);
+  const Vec3 d = v - u;
   // Clip the parameter range [0, 1] to the grid box (Liang–Barsky): far-away ends never reach
   // an integer conversion, and the walk's length is bounded by the grid.
   double t0 = 0.0, t1 = 1.0;
@@ -27,8 +28,10 @@ Walk plan_walk(const VoxelGridGeometry& grid, const Vec3& a, const Vec3& b) {
     t1 = std::min(t1, hi);
   }
   if (!(t0 <= t1)) return w;
+  // The ends themselves where unclipped (not u + 1 · d, which may round differently), so that
+  // consecutive segments of a polyline meet in the same voxel.
   const auto voxel = [&](double t, int k) {
-    const double x = std::floor(u[k] + t * d[k]);
+    const double x = std::floor(t == 0.0 ? u[k] : t == 1.0 ? v[k] : u[k] + t * d[k]);
     return static_cast<int>(std::clamp(x, 0.0, static_cast<double>(grid.size[k] - 1)));
   };
   constexpr double kNever = std::numeric_limits<double>::infinity();
