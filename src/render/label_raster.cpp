@@ -165,11 +165,12 @@ class Rasterizer {
 
   // Two passes per segment (docs/outputs.md, ground truth): the voxels whose centres lie in
   // the capsule, then the voxels of the centreline's walk that the first pass missed (a
-  // filopodium thinner than the voxel spacing can pass between voxel centres).
+  // filopodium thinner than the voxel spacing can pass between voxel centres); then the tip's.
   void rasterize_filopodium(std::size_t f) {
     const FilopodiumGeometry& fil = g_.filopodia[f];
     const Mat3X& x = frame_.filopodium_positions[f];
     const double r = fil.radius_um;
+    if (x.cols() == 0) return;
     for (Eigen::Index s = 0; s + 1 < x.cols(); ++s) {
       const Vec3 a = x.col(s), b = x.col(s + 1);
       const VoxelRange range = centres_within(grid_, a.cwiseMin(b) - Vec3::Constant(r),
