@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -194,6 +193,9 @@ void run_sweep(const char* title, const Vec3& voxel) {
       "  r [um]  voxels min..max  centre rule min  6-connected  volume ratio per "
       "orientation (mean over %d offsets)\n",
       kOffsets);
+  std::printf("  orientations:");
+  for (const Orientation& o : orientations()) std::printf(" %s;", o.name);
+  std::printf("\n");
   for (double r : {0.05, 0.1, 0.12, 0.15, 0.2, 0.3, 0.4, 0.5}) {
     const RadiusFigures f = sweep(grid, r);
     std::string ratios;
