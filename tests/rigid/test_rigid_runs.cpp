@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -59,6 +60,26 @@ const std::set<std::string> kMechanicsKeys = {"steps",
                                               "body_cg_iterations_mean",
                                               "body_factorizations"};
 
+// Per frame, the max_penetration_um steps.csv reports for the step that ends the frame equals
+// the independent audit's deepest interpenetration of the exported meshes (to its accuracy).
+// Returns the deepest reported.
+double expect_reported_penetration_is_audited(const fs::path& out) {
+  const auto steps = read_csv(out / "steps.csv");
+  std::map<int, double> reported;  // frame → the value of its last step (column 7)
+  for (std::size_t i = 1; i < steps.size(); ++i) {
+    reported[std::stoi(steps[i][1])] = std::stod(steps[i][7]);
+  }
+  double deepest = 0.0;
+  for (const FrameAudit& frame : audit_run(out)) {
+    if (frame.frame == 0) continue;
+    double audited = 0.0;
+    for (const PairSeparation& p : frame.pairs) audited = std::max(audited, -p.distance_um);
+    EXPECT_NEAR(reported.at(frame.frame), audited, 2e-3) << "frame " << frame.frame;
+    deepest = std::max(deepest, reported.at(frame.frame));
+  }
+  return deepest;
+}
+
 struct SceneCase {
   const char* path;  ///< under scenes/
   /// Paper scenes: the frames where the contacts begin, as tests/scenes cuts them
@@ -92,6 +113,10 @@ TEST_P(RigidScene, RunsThroughTheCliWithTheSameOutputs) {
   EXPECT_EQ(steps[0].front(), "step");
   EXPECT_EQ(steps[0].size(), 15u);
   EXPECT_EQ(std::stol(steps.back()[0]), r["mechanics"]["steps"].get<long>());
+  if (c.cut.frames > 0) {
+    std::cout << stem.string() << ": deepest interpenetration "
+              << expect_reported_penetration_is_audited(out) << " um\n";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperAndExamples, RigidScene,
@@ -117,22 +142,9 @@ TEST(RigidCells, DrivenIntoEachOtherReportTheirInterpenetrationAndLag) {
   ASSERT_EQ(run("run \"" + (kSource / "scenes/examples/two_cells_touching.toml").string() +
                 "\" -o \"" + out.string() + "\" --engine rigid"),
             0);
-  const auto audit = audit_run(out);
-  const auto steps = read_csv(out / "steps.csv");
-  const int steps_per_frame = 10;
-  double deepest_reported = 0.0;
-  for (const FrameAudit& frame : audit) {
-    if (frame.frame == 0) continue;
-    // What the engine reported for the step that ends this frame (steps.csv column 7).
-    const double reported =
-        std::stod(steps[static_cast<std::size_t>(frame.frame * steps_per_frame)][7]);
-    double audited = 0.0;
-    for (const PairSeparation& p : frame.pairs) audited = std::max(audited, -p.distance_um);
-    EXPECT_NEAR(reported, audited, 2e-3) << "frame " << frame.frame;
-    deepest_reported = std::max(deepest_reported, reported);
-  }
+  const double deepest_reported = expect_reported_penetration_is_audited(out);
   // They stay (almost) apart…
-  const Deepest d = deepest_penetration(audit);
+  const Deepest d = deepest_penetration(audit_run(out));
   EXPECT_GT(d.distance_um, -0.05) << "frame " << d.frame << ", " << d.a << " / " << d.b;
   // …so each lags its trajectory by about half the 1 µm the bodies cannot give.
   const AuditFrame first = read_mesh_frame(out, 0), last = read_mesh_frame(out, 10);

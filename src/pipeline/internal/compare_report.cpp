@@ -167,8 +167,8 @@ std::string compare_markdown(const nlohmann::json& c, int preview_frame) {
         "- *Jaccard index*: per frame, voxels of the two runs' cell masks given to the same cell "
         "over voxels given to a cell by either.\n\n"
         "Plots: `penetration.png` (x: frame, y: the frame's deepest interpenetration in µm), "
-        "`time.png` (x: frame, y: wall seconds per frame), blue fem, orange rigid; the axis "
-        "ends carry their values. ";
+        "`time.png` (x: frame, y: wall seconds per frame; frame 0's is the set-up: geometry, "
+        "engine, the first outputs), blue fem, orange rigid; the axis ends carry their values. ";
   if (preview_frame >= 0) {
     md << "`preview_" << preview_frame << ".png`: the cell masks of frame " << preview_frame
        << " seen along z, fem left, rigid right.\n";
