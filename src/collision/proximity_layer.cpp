@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "collision/internal/broadphase.h"
+#include "collision/internal/coplanar_rows.h"
 #include "collision/internal/narrowphase.h"
 #include "collision/internal/scene_obstacles.h"
 #include "common/error.h"
@@ -196,6 +197,7 @@ const std::vector<Contact>& ProximityLayer::detect() {
   for (const std::optional<Contact>& c : m.found) {
     if (c) m.contacts.push_back(*c);
   }
+  keep_one_row_per_plane(m.contacts);
   f.narrowphase_s = clock.seconds();
   f.candidate_pairs = static_cast<long>(m.candidates.size());
   f.contacts = static_cast<long>(m.contacts.size());

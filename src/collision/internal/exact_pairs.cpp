@@ -1,6 +1,7 @@
 #include "collision/internal/exact_pairs.h"
 
 #include <algorithm>
+#include <array>
 
 #include "collision/directional_depth.h"
 #include "geometry/closest_points.h"
@@ -14,6 +15,9 @@ constexpr double kTouching = 1e-12;
 // Exact closest points: a projection off the closest point by more than this (relative to the
 // distance) is an edge or vertex region, not "directly behind".
 constexpr double kLateral = 1e-9;
+// A mesh face's closest point this near its rim, in barycentric terms, is on the rim: the
+// closed forms put rim points there exactly, interior ones well inside.
+constexpr double kOnRim = 1e-9;
 
 double max_edge(const TriangleVertices& t) {
   return std::max({(t[1] - t[0]).norm(), (t[2] - t[1]).norm(), (t[0] - t[2]).norm()});
@@ -37,6 +41,32 @@ PairGeometry intersecting_triangles(const TriangleVertices& a, const TriangleVer
   return g;
 }
 
+// Whether the closest point of a mesh face, at barycentric `w`, is on a rim where the surface
+// folds away (or ends) and the primitive's point, at `offset` from it, is outside the mesh
+// there: in front of the face and beyond the neighbour across each rim edge at that point. On
+// a flat or concave rim the neighbour's plane covers the point, and a row along the offset
+// would push it sideways, against the rows of the neighbours around it.
+bool outside_beside_rim(const MeshFace& face, const Vec3& outward, const Vec3& w,
+                        const Vec3& offset) {
+  if (!(outward.dot(offset) > 0.0)) return false;
+  std::array<int, 3> edges{};  // rim edges through the point
+  int count = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (w[k] < kOnRim) edges[count++] = (k + 1) % 3;  // the edge opposite vertex k
+  }
+  if (count == 0) return false;  // inside the face: its own row
+  if (count == 2) {
+    // At a vertex: the one whose weight is not zero.
+    int vertex = 0;
+    w.maxCoeff(&vertex);
+    if (!face.sharp_vertex[static_cast<std::size_t>(vertex)]) return false;
+  }
+  for (int e = 0; e < count; ++e) {
+    if (offset.dot(face.beyond[static_cast<std::size_t>(edges[e])]) > 0.0) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 PairGeometry triangle_pair(const TriangleVertices& a, const TriangleVertices& b) {
@@ -55,6 +85,47 @@ PairGeometry triangle_pair(const TriangleVertices& a, const TriangleVertices& b)
                       directly_behind(g.point_a, g.point_b, outward_normal(b), kLateral);
   g.normal = (inside ? -d : d) / dist;
   return g;
+}
+
+std::optional<PairGeometry> core_mesh_face(std::span<const Vec3> core, double radius_um,
+                                           const MeshFace& face, double alarm_um) {
+  const TriangleVertices& v = face.vertices;
+  const Vec3 outward = outward_normal(v);
+  if (!(outward.squaredNorm() > 0.0)) return std::nullopt;  // no side: its neighbours carry it
+  PairGeometry closest;
+  double distance = 0.0;
+  if (core.size() == 3) {
+    const auto c = closest_triangle_triangle(core[0], core[1], core[2], v[0], v[1], v[2]);
+    closest.weights_a = c.barycentric_a;
+    closest.weights_b = c.barycentric_b;
+    closest.point_a = c.p;
+    closest.point_b = c.q;
+    distance = c.distance;
+  } else {
+    const auto c = closest_segment_triangle(core[0], core[1], v[0], v[1], v[2]);
+    closest.weights_a = Vec3(1.0 - c.s, c.s, 0.0);
+    closest.weights_b = c.barycentric;
+    closest.point_a = c.p;
+    closest.point_b = c.q;
+    distance = c.distance;
+  }
+  if (!(distance - radius_um < alarm_um)) return std::nullopt;
+
+  // Where the core lies over the face (or under it, inside the mesh), the face's plane is the
+  // obstacle's surface, and the core's lowest point above it gives the gap.
+  std::optional<PairGeometry> row;
+  double row_gap = 0.0;
+  const DirectionalDepth over = directional_depth(core, v, -outward);
+  if (over.found) {
+    row = PairGeometry{over.weights_a, over.weights_b, over.point_a, over.point_b, -outward};
+    row_gap = -over.depth - radius_um;
+  }
+  if (distance > 0.0 && distance - radius_um < (row ? row_gap : alarm_um) &&
+      outside_beside_rim(face, outward, closest.weights_b, closest.point_a - closest.point_b)) {
+    closest.normal = (closest.point_b - closest.point_a) / distance;
+    row = closest;
+  }
+  return row;
 }
 
 PairGeometry capsule_pair(const Capsule& a, const Capsule& b) {

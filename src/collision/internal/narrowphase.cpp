@@ -19,8 +19,11 @@ std::optional<PairGeometry> against_obstacle(const ProximityComponent& a, int pa
   }
   const ObstacleSet::Piece& piece = obstacle.pieces()[static_cast<std::size_t>(pb)];
   if (!piece.convex) {
-    if (body) return triangle_pair(a.body->triangle(pa), piece.triangle);
-    return capsule_triangle(gjk, a.chain->capsule(pa), piece.triangle, alarm_um);
+    // A mesh's face, not a body's: its plane is the surface wherever the primitive is over it
+    // (contact.h, "Mesh obstacles"); closest points alone flip beside its rim.
+    if (body) return core_mesh_face(a.body->triangle(pa), 0.0, piece.face, alarm_um);
+    const Capsule c = a.chain->capsule(pa);
+    return core_mesh_face(c.axis, c.radius_um, piece.face, alarm_um);
   }
   const btTransform pose = obstacle.pose(piece);
   if (body) return triangle_convex(gjk, a.body->triangle(pa), *piece.convex, pose, alarm_um);

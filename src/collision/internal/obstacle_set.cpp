@@ -1,5 +1,8 @@
 #include "collision/internal/obstacle_set.h"
 
+#include <map>
+#include <set>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -15,7 +18,7 @@ class TriangleCollector : public btTriangleCallback {
       : pose_(pose), out_(out) {}
   void processTriangle(btVector3* v, int, int) override {
     ObstacleSet::Piece p;
-    for (int i = 0; i < 3; ++i) p.triangle[i] = from_bt(pose_(v[i]));
+    for (int i = 0; i < 3; ++i) p.face.vertices[i] = from_bt(pose_(v[i]));
     out_->push_back(p);
   }
 
@@ -23,6 +26,55 @@ class TriangleCollector : public btTriangleCallback {
   btTransform pose_;
   std::vector<ObstacleSet::Piece>* out_;
 };
+
+// A convex fold: the neighbour bends away behind the face's plane by more than this angle
+// [rad]; less is flat (faces of one side, rounded by the file's digits).
+constexpr double kFold = 1e-6;
+
+using Point = std::array<double, 3>;
+Point key(const Vec3& x) { return {x.x(), x.y(), x.z()}; }
+
+// Each face's neighbour across each edge (faces meet where their vertices are equal, as in an
+// OBJ's shared vertices or an STL's repeated ones) and which vertices are on a convex fold or
+// a border (MeshFace).
+void describe_rims(std::span<ObstacleSet::Piece> faces) {
+  std::map<std::pair<Point, Point>, std::vector<std::pair<std::size_t, int>>> edges;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const TriangleVertices& v = faces[f].face.vertices;
+    for (int i = 0; i < 3; ++i) {
+      const Point a = key(v[i]), b = key(v[(i + 1) % 3]);
+      edges[std::minmax(a, b)].emplace_back(f, i);
+    }
+  }
+  std::set<Point> sharp;
+  for (const auto& [points, sides] : edges) {
+    for (const auto& [f, i] : sides) {
+      MeshFace& face = faces[f].face;
+      const Vec3 a = face.vertices[i], e = (face.vertices[(i + 1) % 3] - a).normalized();
+      const Vec3 outward = outward_normal(face.vertices);
+      bool fold = sides.size() == 1;  // a border
+      Vec3 beyond = Vec3::Zero();
+      for (const auto& [g, j] : sides) {
+        if (g == f) continue;
+        const Vec3 d = faces[g].face.vertices[(j + 2) % 3] - a;  // its vertex off the edge
+        const Vec3 across = d - d.dot(e) * e;
+        if (!(across.norm() > 0.0)) continue;
+        beyond = across.normalized();
+        fold = fold || outward.dot(beyond) < -kFold;
+      }
+      face.beyond[static_cast<std::size_t>(i)] = beyond;
+      if (fold) {
+        sharp.insert(points.first);
+        sharp.insert(points.second);
+      }
+    }
+  }
+  for (ObstacleSet::Piece& p : faces) {
+    for (int i = 0; i < 3; ++i) {
+      p.face.sharp_vertex[static_cast<std::size_t>(i)] = sharp.count(key(p.face.vertices[i])) > 0;
+    }
+  }
+}
 
 }  // namespace
 
@@ -60,8 +112,10 @@ void ObstacleSet::walk(const btCollisionShape& shape, const btTransform& local,
     btVector3 lo, hi;
     shape.getAabb(btTransform::getIdentity(), lo, hi);
     const btVector3 pad(1, 1, 1);
+    const std::size_t first = pieces_.size();
     TriangleCollector collect(world, &pieces_);
     static_cast<const btConcaveShape&>(shape).processAllTriangles(&collect, lo - pad, hi + pad);
+    describe_rims(std::span(pieces_).subspan(first));
   } else {
     throw std::invalid_argument(std::string("obstacle shape '") + shape.getName() +
                                 "' is neither convex, concave, compound nor a plane");
@@ -74,7 +128,7 @@ btTransform ObstacleSet::pose(const Piece& p) const {
 
 btDbvtVolume ObstacleSet::volume(int piece, double expand) const {
   const Piece& p = pieces_[static_cast<std::size_t>(piece)];
-  if (!p.convex) return expanded_box(p.triangle, expand);
+  if (!p.convex) return expanded_box(p.face.vertices, expand);
   btVector3 lo, hi;
   p.convex->getAabb(pose(p), lo, hi);
   const btVector3 e(expand, expand, expand);

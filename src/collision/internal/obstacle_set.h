@@ -30,7 +30,7 @@ class ObstacleSet {
     const btConvexShape* convex = nullptr;
     const btCollisionObject* object = nullptr;  ///< convex pose = object's pose · local
     btTransform local = btTransform::getIdentity();
-    TriangleVertices triangle{};  ///< world coordinates, outward by its winding
+    MeshFace face{};  ///< a triangle: world coordinates, outward by its winding
   };
 
   /// Adds the pieces of a shape fixed at `pose` in the world. Throws std::invalid_argument for a

@@ -16,6 +16,19 @@ struct Capsule {
   double radius_um = 0.0;  ///< >= 0
 };
 
+/// A face of a mesh obstacle, with what a primitive beside its rim needs of its neighbours
+/// (contact.h, "Mesh obstacles"; obstacle_set.cpp finds them).
+struct MeshFace {
+  TriangleVertices vertices{};  ///< outward by their winding
+  /// Per edge i (vertex i to vertex (i + 1) % 3): the unit direction from the edge into the
+  /// neighbouring face across it, in that face's plane and perpendicular to the edge; zero on
+  /// an open border.
+  std::array<Vec3, 3> beyond{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  /// Per vertex: some edge at it, of any face, is a convex fold of the surface or a border
+  /// (false: the surface is flat or concave all around it).
+  std::array<bool, 3> sharp_vertex{true, true, true};
+};
+
 struct PairGeometry {
   /// Weights over a's vertices (triangle: 3, segment: 2, obstacle: unused), summing to 1.
   Vec3 weights_a = Vec3::Zero();
