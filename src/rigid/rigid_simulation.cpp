@@ -67,7 +67,7 @@ struct RigidSimulation::Impl {
   void build_cells();
   void build_chains(const std::vector<ChainLayout>& layouts);
   void exclude_touching_at_rest();
-  void substep(double frame_time);
+  void substep(double frame_start, double frame_end);
   void measure();
   std::string component_name(int id) const;
   double body_margin(int component) const;
@@ -178,9 +178,10 @@ void RigidSimulation::Impl::build_cells() {
     cell.body->setUserIndex2(-1);
     world->world().addRigidBody(cell.body.get(), btBroadphaseProxy::DefaultFilter,
                                 btBroadphaseProxy::AllFilter);
+    // A lag is closed within a frame (trajectory_drive.h says why not at once).
     cell.drive.emplace(*cell.body,
                        Trajectory(g.rest_centroid_um, scene.cells[i].trajectory.waypoints),
-                       orientation);
+                       orientation, scene.info.steps_per_frame * scene.info.time_step_s);
     for (Eigen::Index n = 0; n < g.mesh.node_count(); ++n) cell.all_nodes.push_back(n);
     report.bodies.push_back(
         {"convex hull", cell.hull.hull_vertices, cell.hull.concavity_um, cell.physical_mass});
@@ -235,9 +236,9 @@ void RigidSimulation::Impl::exclude_touching_at_rest() {
   }
 }
 
-void RigidSimulation::Impl::substep(double frame_time) {
+void RigidSimulation::Impl::substep(double frame_start, double frame_end) {
   const double dt = report.scaling.substep_s;
-  for (RigidCell& c : cells) c.drive->drive(frame_time, dt);
+  for (RigidCell& c : cells) c.drive->drive(frame_start, frame_end, dt);
   for (std::size_t f = 0; f < chains.size(); ++f) {
     chains[f]->damp_relative_motion();
     chains[f]->apply_tip_force(current_tip_forces[f]);
@@ -299,9 +300,10 @@ const StepRecord& RigidSimulation::step() {
 
   Stopwatch dynamics;
   const int substeps = s.report.scaling.substeps;
-  for (int k = 1; k <= substeps; ++k) {
-    s.substep((static_cast<double>(s.step - 1) + static_cast<double>(k) / substeps) / spf);
-  }
+  const auto frame_time = [&](int k) {
+    return (static_cast<double>(s.step - 1) + static_cast<double>(k) / substeps) / spf;
+  };
+  for (int k = 1; k <= substeps; ++k) s.substep(frame_time(k - 1), frame_time(k));
   const double ms_dynamics = 1e3 * dynamics.seconds();
   s.seconds_dynamics += ms_dynamics / 1e3;
 
