@@ -17,6 +17,7 @@
 #include "box_mesh.h"
 #include "pipeline/small_scene.h"
 #include "support/run_outputs.h"
+#include "test_shapes.h"
 
 namespace filosim::test {
 namespace {
@@ -97,50 +98,58 @@ std::string toml_vector(const Vec3& v) {
   return text;
 }
 
-// The box as the audit's body: six tetrahedra around its main diagonal, positively oriented.
-AuditBody audit_box(const Box& box) {
+// Tetrahedra fanned from `centre` over the outward faces of a star-shaped solid, positively
+// oriented: the solid as the audit's body.
+AuditBody audit_solid(const std::vector<Face>& faces, const Vec3& centre) {
   AuditBody b;
   b.cell = kBoxLabel;
-  b.nodes.resize(3, 8);
-  for (int i = 0; i < 8; ++i) {
-    b.nodes.col(i) = Vec3(i & 1 ? box.hi.x() : box.lo.x(), i & 2 ? box.hi.y() : box.lo.y(),
-                          i & 4 ? box.hi.z() : box.lo.z());
-  }
-  const int around[7] = {1, 3, 2, 6, 4, 5, 1};
-  b.tets.resize(4, 6);
-  for (int k = 0; k < 6; ++k) {
-    Eigen::Vector4i t(0, around[k], around[k + 1], 7);
-    const Vec3 x0 = b.nodes.col(t[0]);
-    const double volume =
-        (b.nodes.col(t[1]) - x0).cross(b.nodes.col(t[2]) - x0).dot(b.nodes.col(t[3]) - x0);
-    if (volume < 0.0) std::swap(t[1], t[2]);
-    b.tets.col(k) = t;
+  b.nodes.resize(3, 1 + 3 * static_cast<Eigen::Index>(faces.size()));
+  b.tets.resize(4, static_cast<Eigen::Index>(faces.size()));
+  b.nodes.col(0) = centre;
+  for (Eigen::Index k = 0; k < b.tets.cols(); ++k) {
+    for (int i = 0; i < 3; ++i) b.nodes.col(1 + 3 * k + i) = faces[static_cast<std::size_t>(k)][i];
+    b.tets.col(k) = Eigen::Vector4i(0, 1 + 3 * k, 2 + 3 * k, 3 + 3 * k);
   }
   return b;
 }
 
+struct Obstacle {
+  std::string toml;         ///< the [[obstacle]] table's keys
+  std::vector<Face> faces;  ///< written to obstacle.<ext> when `format` is a mesh one
+  std::string format;       ///< "", "obj", "stl-ascii", "stl-binary"
+  AuditBody solid;          ///< what the audit measures against
+};
+
+Obstacle exact_box(const Box& box) {
+  const std::vector<Face> surface = box_surface(box.lo, box.hi, 1);
+  return {"shape = \"box\"\ncenter = " + toml_vector(0.5 * (box.lo + box.hi)) +
+              "\nhalf_extents = " + toml_vector(0.5 * (box.hi - box.lo)) + "\n",
+          {},
+          "",
+          audit_solid(surface, 0.5 * (box.lo + box.hi))};
+}
+
+Obstacle mesh(const std::vector<Face>& faces, const std::string& format, const Vec3& centre) {
+  const std::string file = format == "obj" ? "obstacle.obj" : "obstacle.stl";
+  return {"shape = \"mesh\"\nfile = \"" + file + "\"\n", faces, format, audit_solid(faces, centre)};
+}
+
 struct Outcome {
-  double audited_um = INFINITY;  ///< the deepest signed distance to the box over all frames
+  double audited_um = INFINITY;  ///< the deepest signed distance to the obstacle, all frames
   double reported_um = 0.0;      ///< run.json mechanics.max_penetration_um
-  double last_force_pn = 0.0;    ///< contacts.csv: the last frame's total force on the box
+  std::vector<double> force_pn;  ///< contacts.csv: per frame from 1, the total on the obstacle
   double seconds = 0.0;
   long max_rss_kb = 0;  ///< of the largest child so far
 };
 
-// Runs `cell` against `obstacle` (a TOML table body) and audits the frames against `box`.
-Outcome run_against(const std::string& name, const std::string& cell, const Box& box,
-                    const std::string& format, int divisions) {
+// Runs `cell` against `obstacle` and audits the frames against it.
+Outcome run_against(const std::string& name, const std::string& cell, const Obstacle& obstacle) {
   const fs::path dir = fresh_folder("mesh-obstacle-" + name);
-  std::string obstacle;
-  if (format == "box") {
-    obstacle = "shape = \"box\"\ncenter = " + toml_vector(0.5 * (box.lo + box.hi)) +
-               "\nhalf_extents = " + toml_vector(0.5 * (box.hi - box.lo)) + "\n";
-  } else {
-    const std::string file = format == "obj" ? "box.obj" : "box.stl";
-    write_mesh_file(dir / file, format, box_surface(box.lo, box.hi, divisions));
-    obstacle = "shape = \"mesh\"\nfile = \"" + file + "\"\n";
+  if (!obstacle.format.empty()) {
+    const std::string file = obstacle.format == "obj" ? "obstacle.obj" : "obstacle.stl";
+    write_mesh_file(dir / file, obstacle.format, obstacle.faces);
   }
-  const fs::path scene = write_text(dir, "scene.toml", scene_text(cell, obstacle));
+  const fs::path scene = write_text(dir, "scene.toml", scene_text(cell, obstacle.toml));
   const fs::path out = dir / "out";
   const ProcessResult r = run_filosim({"run", scene.string(), "-o", out.string()});
   EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
@@ -154,45 +163,63 @@ Outcome run_against(const std::string& name, const std::string& cell, const Box&
   EXPECT_TRUE(report["complete"].get<bool>()) << name;
   o.reported_um = report["mechanics"]["max_penetration_um"].get<double>();
   o.seconds = report["wall_seconds"]["total"].get<double>();
-  const std::string box_name = "cell" + std::to_string(kBoxLabel);
+  const std::string solid_name = "cell" + std::to_string(kBoxLabel);
   for (const int f : mesh_frames(out)) {
     AuditFrame frame = read_mesh_frame(out, f);
-    frame.bodies.push_back(audit_box(box));
+    frame.bodies.push_back(obstacle.solid);
     for (const PairSeparation& p : audit_frame(frame)) {
-      if (p.a == box_name || p.b == box_name) o.audited_um = std::min(o.audited_um, p.distance_um);
+      if (p.a == solid_name || p.b == solid_name) {
+        o.audited_um = std::min(o.audited_um, p.distance_um);
+      }
     }
   }
-  const std::vector<ContactCsvRow> rows = read_contacts_csv(out / "contacts.csv");
-  for (const ContactCsvRow& row : rows) {
-    if (row.frame == rows.back().frame) o.last_force_pn += row.total_force_pn;
+  for (const ContactCsvRow& row : read_contacts_csv(out / "contacts.csv")) {
+    o.force_pn.resize(static_cast<std::size_t>(std::max<int>(row.frame, o.force_pn.size())));
+    o.force_pn[static_cast<std::size_t>(row.frame - 1)] += row.total_force_pn;
   }
+  std::string forces;
+  for (const double f : o.force_pn) forces += " " + std::to_string(static_cast<long>(f));
   std::printf(
-      "%s: audited %.4f um, reported %.4f um, last frame's force %.6g pN, %.2f s, "
-      "largest process so far %ld MB\n",
-      name.c_str(), o.audited_um, o.reported_um, o.last_force_pn, o.seconds, o.max_rss_kb / 1024);
+      "%s: audited %.4f um, reported %.4f um, force per frame [pN]%s, %.2f s, largest "
+      "process so far %ld MB\n",
+      name.c_str(), o.audited_um, o.reported_um, forces.c_str(), o.seconds, o.max_rss_kb / 1024);
   return o;
 }
 
+// Held, in sane memory, and pressed harder frame by frame: no spike of force.
+void expect_held(const Outcome& o, const std::string& name) {
+  EXPECT_GT(o.audited_um, -kTolerance) << name;
+  EXPECT_LT(o.audited_um, 0.05) << name << ": no contact at all";
+  EXPECT_LT(o.reported_um, kTolerance) << name;
+  EXPECT_LT(o.max_rss_kb, 400 * 1024) << name;
+  ASSERT_FALSE(o.force_pn.empty()) << name;
+  for (std::size_t f = 1; f < o.force_pn.size(); ++f) {
+    EXPECT_GE(o.force_pn[f], o.force_pn[f - 1]) << name << ", frame " << f + 1;
+  }
+}
+
 struct Variant {
-  std::string format;  ///< "box" (the exact shape), "obj", "stl-ascii", "stl-binary"
-  int divisions;
+  std::string format;  ///< "obj", "stl-ascii", "stl-binary"
+  int divisions;       ///< n × n squares per side
 };
 
 // Each mesh variant holds as the exact box does, with the same force on it at the end (the
 // same rows: face rows where the exact box has its faces' closest points, rim rows where GJK
 // finds its edges).
 void expect_holds(const std::string& what, const std::string& cell, const Box& box) {
-  const Outcome exact = run_against(what + "-box", cell, box, "box", 0);
+  const Outcome exact = run_against(what + "-box", cell, exact_box(box));
+  expect_held(exact, what + "-box");
+  ASSERT_FALSE(exact.force_pn.empty());
   for (const Variant& v :
        {Variant{"obj", 1}, Variant{"obj", 9}, Variant{"stl-binary", 1}, Variant{"stl-ascii", 9}}) {
     const std::string name =
         what + "-" + v.format + "-" + std::to_string(12 * v.divisions * v.divisions);
-    const Outcome o = run_against(name, cell, box, v.format, v.divisions);
-    EXPECT_GT(o.audited_um, -kTolerance) << name;
-    EXPECT_LT(o.audited_um, 0.05) << name << ": no contact at all";
-    EXPECT_LT(o.reported_um, kTolerance) << name;
-    EXPECT_LT(o.max_rss_kb, 400 * 1024) << name;
-    EXPECT_NEAR(o.last_force_pn, exact.last_force_pn, 1e-3 * exact.last_force_pn) << name;
+    const Outcome o = run_against(
+        name, cell,
+        mesh(box_surface(box.lo, box.hi, v.divisions), v.format, 0.5 * (box.lo + box.hi)));
+    expect_held(o, name);
+    if (o.force_pn.empty()) continue;
+    EXPECT_NEAR(o.force_pn.back(), exact.force_pn.back(), 1e-3 * exact.force_pn.back()) << name;
   }
 }
 
@@ -202,6 +229,22 @@ TEST(MeshObstacleRuns, ASpherePushedIntoAMeshBoxStaysOutside) {
 
 TEST(MeshObstacleRuns, FilopodiaPressedOnAMeshBoxAndOverItsEdgeStayOutside) {
   expect_holds("filopodia", kFilopodiumCell, kFilopodiumBox);
+}
+
+// A curved mesh, every edge a convex fold: a ball of radius 4 µm (a subdivided icosahedron of
+// 1280 faces) with its top where the box's was.
+TEST(MeshObstacleRuns, ASpherePushedIntoACurvedMeshStaysOutside) {
+  const Vec3 centre(0, 0, -4);
+  const filosim::test::TestBody ball = ellipsoid_body(3, Vec3::Constant(4.0), centre);
+  std::vector<Face> faces;
+  const Mat3Xi& t = ball.surface.triangles;
+  for (Eigen::Index k = 0; k < t.cols(); ++k) {
+    faces.push_back(
+        {ball.positions.col(t(0, k)), ball.positions.col(t(1, k)), ball.positions.col(t(2, k))});
+  }
+  ASSERT_EQ(faces.size(), 1280u);
+  expect_held(run_against("sphere-curved-obj-1280", kSphereCell, mesh(faces, "obj", centre)),
+              "curved");
 }
 
 }  // namespace
