@@ -1,5 +1,7 @@
 #include "common/error.h"
 
+#include <algorithm>
+
 namespace filosim {
 
 std::string format_diagnostic(const Diagnostic& d) {
@@ -47,6 +49,24 @@ void DiagnosticList::error(SourceLocation where, std::string message) {
 
 void DiagnosticList::warning(SourceLocation where, std::string message) {
   warnings_.push_back({std::move(where), std::move(message)});
+}
+
+bool DiagnosticList::has_error_at(std::string_view key_path, bool or_below) const {
+  return std::any_of(errors_.begin(), errors_.end(), [&](const Diagnostic& d) {
+    const std::string& k = d.where.key_path;
+    if (k == key_path) return true;
+    return or_below && k.size() > key_path.size() && k.compare(0, key_path.size(), key_path) == 0 &&
+           (k[key_path.size()] == '.' || k[key_path.size()] == '[');
+  });
+}
+
+bool DiagnosticList::remove_error(std::string_view key_path, std::string_view prefix) {
+  const auto it = std::find_if(errors_.begin(), errors_.end(), [&](const Diagnostic& d) {
+    return d.where.key_path == key_path && d.message.compare(0, prefix.size(), prefix) == 0;
+  });
+  if (it == errors_.end()) return false;
+  errors_.erase(it);
+  return true;
 }
 
 void DiagnosticList::throw_if_errors() const {

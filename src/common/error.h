@@ -4,6 +4,7 @@
 // throws NumericalError (or is returned as a status where the caller can report and go on).
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace filosim {
@@ -48,6 +49,13 @@ class DiagnosticList {
   void error(SourceLocation where, std::string message);
   void warning(SourceLocation where, std::string message);
   bool has_errors() const { return !errors_.empty(); }
+  /// Whether an error was reported at `key_path` or, with `or_below`, at a key inside it
+  /// ("cell[1].body" covers "cell[1].body.center"): checks that build on a key that already
+  /// failed stay quiet, so each mistake is reported once.
+  bool has_error_at(std::string_view key_path, bool or_below = false) const;
+  /// Removes the first error at exactly `key_path` whose message starts with `prefix`; whether
+  /// there was one (a "required key is missing" that an unknown key's suggestion explains).
+  bool remove_error(std::string_view key_path, std::string_view prefix);
   const std::vector<Diagnostic>& errors() const { return errors_; }
   const std::vector<Diagnostic>& warnings() const { return warnings_; }
   /// Throws InputError with every error collected so far, if there is any.

@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace filosim {
@@ -146,6 +147,13 @@ std::string format_double(double value) {
   char buffer[64];
   const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value);
   return std::string(buffer, ptr);
+}
+
+std::string format_rounded(double internal_value, Dimension d, int significant) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*g", significant, internal_value);
+  const std::string number(buffer);
+  return d == Dimension::dimensionless ? number : number + " " + std::string(internal_unit(d));
 }
 
 std::string format_quantity(double internal_value, Dimension d) {

@@ -51,5 +51,8 @@ std::optional<double> parse_quantity(std::string_view text, Dimension expected, 
 std::string format_double(double value);
 /// "<value> <internal unit>", reading back to the same value.
 std::string format_quantity(double internal_value, Dimension d);
+/// "<value> <internal unit>" to `significant` digits: for values a message derives (a shift per
+/// step), which the user never wrote and needs no more digits of than the limits they did.
+std::string format_rounded(double internal_value, Dimension d, int significant = 3);
 
 }  // namespace filosim

@@ -1,7 +1,10 @@
 #include "geometry/cell_body.h"
 
+#include <cstdio>
+#include <numbers>
 #include <string>
 
+#include "common/log.h"
 #include "geometry/body_shape.h"
 #include "geometry/mesh_implicit.h"
 #include "geometry/mesh_import.h"
@@ -87,6 +90,24 @@ TetMesh imported_mesh(const CellSpec& cell) {
   return mesh;
 }
 
+// A mesh much coarser than the body's curvature cuts its caps off: the body the run simulates
+// and images is then visibly smaller than the one the scene asks for.
+constexpr double kLostVolumeWarning = 0.05;
+
+void warn_about_lost_volume(const CellSpec& cell, const CellGeometry& g) {
+  const double asked = 4.0 / 3.0 * std::numbers::pi * cell.body.radii_um.prod();
+  const double lost = 1.0 - g.rest_volume_um3 / asked;
+  if (!(lost > kLostVolumeWarning)) return;
+  char text[200];
+  std::snprintf(text, sizeof(text),
+                ": the mesh (%d tetrahedra at mesh_size %.3g µm) has %.0f %% less volume than "
+                "the body asked for (%.3g of %.3g µm³); a smaller mesh_size follows the surface "
+                "closer",
+                static_cast<int>(g.mesh.tet_count()), cell.body.mesh_size_um, 100.0 * lost,
+                g.rest_volume_um3, asked);
+  log_warning(format_diagnostic({cell_location(cell), cell_title(cell) + text}));
+}
+
 TetMesh centred(TetMesh mesh, const Vec3& center) {
   const Vec3 shift = center - mesh_centroid(mesh);
   mesh.rest_positions.colwise() += shift;
@@ -111,6 +132,7 @@ CellGeometry build_cell_body(const Scene& scene, const CellSpec& cell) {
     }
   }
   g.rest_volume_um3 = mesh_volume(g.mesh);
+  if (cell.body.shape != BodyShape::mesh) warn_about_lost_volume(cell, g);
   g.rest_centroid_um = mesh_centroid(g.mesh);
   g.quality = mesh_quality(g.mesh);
   return g;

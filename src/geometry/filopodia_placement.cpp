@@ -32,6 +32,15 @@ struct Rejections {
   }
 };
 
+// "radius 3 µm, length 2.5 µm": what a rejected filopodium was drawn with, since a size the
+// body cannot hold is the usual reason that every placement fails.
+std::string size_words(const FilopodiumAttributes& a) {
+  std::ostringstream s;
+  s.precision(3);
+  s << "radius " << a.radius_um << " µm, length " << a.shape.length_um << " µm";
+  return s.str();
+}
+
 class CellPlacer {
  public:
   CellPlacer(const Scene& scene, std::size_t cell_index, const CellGeometry& body,
@@ -86,7 +95,7 @@ class CellPlacer {
       }
     }
     fail("filopodium " + std::to_string(label) + " (generated, " + std::to_string(i + 1) + " of " +
-             std::to_string(spec.count) + ")",
+             std::to_string(spec.count) + "; " + size_words(a) + ")",
          kFilopodiumTries, why);
   }
 
@@ -96,8 +105,8 @@ class CellPlacer {
     const FilopodiumAttributes a = draw_attributes(
         Range{e.length_um, e.length_um}, Range{e.radius_um, e.radius_um},
         Range{e.bend_rad, e.bend_rad}, e.segment_length_um, e.tip_force, s.child("shape"));
-    const std::string what =
-        "explicit filopodium " + std::to_string(j + 1) + " (label " + std::to_string(label) + ")";
+    const std::string what = "explicit filopodium " + std::to_string(j + 1) + " (label " +
+                             std::to_string(label) + "; " + size_words(a) + ")";
     Placement p;
     p.tangent = e.direction.normalized();
     if (!(e.direction.norm() > 0)) fail_at(e, what + ": direction must not be zero");

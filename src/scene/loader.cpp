@@ -55,6 +55,11 @@ Scene read(std::string_view text, const std::string& display_name,
 }  // namespace
 
 Scene load_scene(const std::filesystem::path& file) {
+  // An ifstream opens a folder and reads nothing from it: say what it is.
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw InputError({file.string(), 0, 0, ""}, "is a directory, not a scene file");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError({file.string(), 0, 0, ""}, "cannot open the scene file");
   std::ostringstream text;

@@ -3,7 +3,10 @@
 // do that the user may not mean, and let it go ahead.
 #include <gtest/gtest.h>
 
+#include <time.h>
+
 #include <algorithm>
+#include <csignal>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -25,20 +28,25 @@ struct CheckScene {
   std::string cell_tables;  ///< sub-tables of the cell ([[cell.filopodium]])
   std::string waypoint = R"({ frame = 2, position = ["6.05 um", "6 um", "5 um"] })";
   std::string obstacles;  ///< [[obstacle]] tables
+  int steps_per_frame = 2;
+  bool cell = true;
   std::string scene_extra;
   std::string extra;
   std::string toml() const {
-    return "format = 1\n[scene]\nseed = 1\nframes = 3\nsteps_per_frame = 2\n"
-           "time_step = \"0.01 s\"\n"
+    const std::string cell_text = "[[cell]]\nmaterial = \"body\"\nbody = { center = " + center +
+                                  ", radius = " + radius + ", mesh_size = \"1 um\" }\n" +
+                                  filopodia + "\n" + "trajectory = { waypoints = [ " + waypoint +
+                                  " ] }\n" + cell_tables;
+    return "format = 1\n[scene]\nseed = 1\nframes = 3\nsteps_per_frame = " +
+           std::to_string(steps_per_frame) +
+           "\ntime_step = \"0.01 s\"\n"
            "domain = { min = [\"0 um\", \"0 um\", \"0 um\"], max = [\"16 um\", \"12 um\", "
            "\"10 um\"] }\n" +
            scene_extra +
            "[effects]\ncollisions = [\"obstacle\", \"self\"]\n"
            "[materials.body]\nyoung = \"10 kPa\"\npoisson = 0.45\n"
-           "[materials.fil]\nyoung = \"500 kPa\"\npoisson = 0.4\n"
-           "[[cell]]\nmaterial = \"body\"\nbody = { center = " +
-           center + ", radius = " + radius + ", mesh_size = \"1 um\" }\n" + filopodia + "\n" +
-           "trajectory = { waypoints = [ " + waypoint + " ] }\n" + cell_tables + obstacles +
+           "[materials.fil]\nyoung = \"500 kPa\"\npoisson = 0.4\n" +
+           (cell ? cell_text : "") + obstacles +
            "[microscope]\nvoxel_size = [\"0.5 um\", \"0.5 um\", \"1 um\"]\n" + extra;
   }
 };
@@ -148,6 +156,153 @@ TEST(SceneChecks, AnExplicitFilopodiumThroughAPlaneIsRefused) {
   const ProcessResult r =
       refused("explicit-plane", s.toml(), "within contact distance of obstacle 1 (gap down to");
   EXPECT_NE(r.err.find("explicit filopodium 1"), std::string::npos) << r.err;
+}
+
+// ---- One error per mistake -------------------------------------------------------------------
+
+int error_count(const std::string& err) {
+  int n = 0;
+  for (std::size_t at = err.find("error:"); at != std::string::npos;
+       at = err.find("error:", at + 1))
+    ++n;
+  return n;
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(SceneChecks, EachMistakeIsReportedOnce) {
+  const std::string good = CheckScene{}.toml();
+  struct Case {
+    std::string name, text, message;
+  };
+  const std::vector<Case> cases{
+      // A bad unit in a present key: not also "required key is missing".
+      {"bad-unit", replaced(good, R"(radius = "2.5 um")", R"(radius = "2.5 uum")"),
+       "unknown unit 'uum'"},
+      // A misspelt required key: one message that says both, and no follow-on shift error
+      // measured from a centre of (0, 0, 0).
+      {"centre", replaced(good, "center =", "centre ="),
+       "unknown key `centre` (did you mean `center`? It is required.)"},
+      // A missing [scene]: not also "the centre is outside the domain".
+      {"no-scene", replaced(good, "[scene]\nseed = 1\n", "[sceen]\nseed = 1\n"),
+       "required table [scene] is missing"},
+  };
+  for (const Case& c : cases) {
+    const ProcessResult r = refused(c.name, c.text, c.message);
+    EXPECT_EQ(error_count(r.err), c.name == "no-scene" ? 2 : 1) << c.name << ": " << r.err;
+  }
+}
+
+TEST(SceneChecks, DerivedNumbersAreRoundedAndAFolderIsNamed) {
+  CheckScene s;
+  s.waypoint = R"({ frame = 2, position = ["7 um", "6 um", "5 um"] })";  // 0.25 µm per step
+  const ProcessResult r = refused("shift", s.toml(), "needs a shift of 0.25 um per step");
+  EXPECT_EQ(error_count(r.err), 1) << r.err;
+  CheckScene odd;
+  odd.waypoint = R"({ frame = 2, position = ["6.7 um", "6 um", "5 um"] })";  // 0.175 µm
+  refused("shift-odd", odd.toml(), "needs a shift of 0.175 um per step");
+  CheckScene third;
+  third.waypoint = R"({ frame = 2, position = ["6.4 um", "6.1 um", "5 um"] })";  // 0.103078…
+  refused("shift-third", third.toml(), "needs a shift of 0.103 um per step from frame 0");
+
+  const fs::path dir = fresh_folder("checks-folder");
+  const ProcessResult folder = run_filosim({"validate", dir.string()});
+  EXPECT_EQ(folder.exit_code, 2);
+  EXPECT_NE(folder.err.find("is a directory, not a scene file"), std::string::npos) << folder.err;
+  EXPECT_EQ(error_count(folder.err), 1) << folder.err;
+}
+
+TEST(SceneChecks, AFilopodiumThatFitsNowhereNamesItsSize) {
+  CheckScene s;
+  s.filopodia = R"(filopodia = { count = 2, material = "fil", length = "2 um", radius = "3 um" })";
+  refused("fat-filopodium", s.toml(), "radius 3 µm, length 2 µm");
+}
+
+// ---- Warnings: the run goes ahead
+// ----------------------------------------------------------------
+
+ProcessResult validated(const std::string& name, const std::string& text) {
+  const fs::path dir = fresh_folder("checks-" + name);
+  const ProcessResult r = run_filosim({"validate", write_text(dir, name + ".toml", text).string()});
+  EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+  return r;
+}
+
+TEST(SceneChecks, RiskyScenesWarnAndValidate) {
+  struct Case {
+    std::string name, text, warning;
+  };
+  CheckScene late;
+  late.waypoint =
+      R"({ frame = 2, position = ["6.05 um", "6 um", "5 um"] }, { frame = 50, position = ["8 um", "6 um", "5 um"] })";
+  CheckScene away;
+  away.steps_per_frame = 1000;  // slow enough for max_shift_per_step
+  away.waypoint = R"({ frame = 2, position = ["40 um", "6 um", "5 um"] })";
+  CheckScene no_cells;
+  no_cells.cell = false;
+  const std::string coarse_mesh =
+      replaced(CheckScene{}.toml(), R"(mesh_size = "1 um")", R"(mesh_size = "4 um")");
+  const std::vector<Case> cases{
+      {"no-cells", no_cells.toml(), "the scene has no [[cell]]"},
+      {"late-waypoint", late.toml(),
+       "waypoints[2] is at frame 50, after the last frame (2): the run ends before the core gets "
+       "there"},
+      {"leaves", away.toml(),
+       "waypoints[1] at [40 um, 6 um, 5 um] is outside the domain: the cell's centre leaves the "
+       "imaged volume"},
+      {"tiny-frame",
+       replaced(CheckScene{}.toml(), "[microscope]\n", "[microscope]\nsize = [4, 24, 10]\n"),
+       "microscope.size: the frame is 2 um along x, less than cell 1 (at least 5 um across)"},
+      {"coarse-voxels",
+       replaced(CheckScene{}.toml(), R"(voxel_size = ["0.5 um", "0.5 um", "1 um"])",
+                R"(voxel_size = ["20 um", "20 um", "20 um"])"),
+       "cell 1 is 5 um across, less than two voxels along x"},
+      {"coarse-mesh", coarse_mesh, "% less volume than the body asked for"},
+  };
+  for (const Case& c : cases) {
+    const ProcessResult r = validated(c.name, c.text);
+    EXPECT_NE(r.err.find("warning:"), std::string::npos) << c.name;
+    EXPECT_NE(r.err.find(c.warning), std::string::npos) << c.name << ": " << r.err;
+  }
+}
+
+// A mesh size that would take minutes is announced before meshing starts, with the estimate;
+// and the mesher, which has no stopping point inside, ends at a second Ctrl-C.
+TEST(SceneChecks, AHugeMeshIsAnnouncedBeforeMeshingAndASecondInterruptEndsIt) {
+  const std::string text =
+      replaced(CheckScene{}.toml(), R"(mesh_size = "1 um")", R"(mesh_size = "0.05 um")");
+  const fs::path dir = fresh_folder("checks-huge-mesh");
+  const fs::path scene = write_text(dir, "huge.toml", text);
+  FilosimProcess p({"validate", scene.string()}, dir);
+  // The warning comes from the loader, within a fraction of a second; meshing then takes
+  // minutes.
+  for (int i = 0; i < 100 && p.running(); ++i) {
+    struct timespec pause {
+      0, 20'000'000
+    };
+    nanosleep(&pause, nullptr);
+    std::ifstream err(dir / "stderr.txt");
+    const std::string so_far((std::istreambuf_iterator<char>(err)), {});
+    if (so_far.find("tetrahedra") != std::string::npos) break;
+  }
+  ASSERT_TRUE(p.running());
+  p.signal(SIGINT);
+  // Apart, so that the two are not merged into one pending signal.
+  struct timespec apart {
+    0, 200'000'000
+  };
+  nanosleep(&apart, nullptr);
+  p.signal(SIGINT);
+  const ProcessResult r = p.wait(10.0);
+  EXPECT_EQ(r.exit_code, 128 + SIGINT) << r.err;
+  EXPECT_NE(r.err.find("mesh_size: gives about 4.7e+06 tetrahedra (more than 10^6)"),
+            std::string::npos)
+      << r.err;
 }
 
 }  // namespace

@@ -4,6 +4,42 @@
 #include "scene/internal/sections.h"
 
 namespace filosim::scene_internal {
+namespace {
+
+const char* kAxis[] = {"x", "y", "z"};
+
+// Frames that cannot show the cells: smaller than a cell, or voxels so coarse that a cell
+// covers fewer than two of them across (a 1 × 1 × 1 frame is legal, and useless).
+void check_frame_against_cells(TableReader& root, const Scene& scene) {
+  const MicroscopeSpec& m = scene.microscope;
+  if (!m.has_voxel_size || !(scene.output.images || scene.output.labels)) return;
+  TableReader microscope = root.table("microscope");
+  const char* key = microscope.has("size") ? "size" : "voxel_size";
+  for (const CellSpec& c : scene.cells) {
+    if (c.body.shape == BodyShape::mesh) continue;  // its size is known once it is read
+    const double diameter = 2.0 * c.body.radii_um.minCoeff();
+    for (int k = 0; k < 3; ++k) {
+      const double extent = m.size[k] * m.voxel_size_um[k];
+      const std::string cell = "cell " + std::to_string(c.label);
+      if (extent < diameter) {
+        microscope.warning(key, "the frame is " + format_rounded(extent, Dimension::length) +
+                                    " along " + kAxis[k] + ", less than " + cell + " (at least " +
+                                    format_rounded(diameter, Dimension::length) +
+                                    " across): no frame shows the whole cell");
+        return;
+      }
+      if (diameter < 2.0 * m.voxel_size_um[k]) {
+        microscope.warning("voxel_size", cell + " is " +
+                                             format_rounded(diameter, Dimension::length) +
+                                             " across, less than two voxels along " + kAxis[k] +
+                                             ": its mask and image cannot show its shape");
+        return;
+      }
+    }
+  }
+}
+
+}  // namespace
 
 void cross_check(TableReader& root, Scene& scene, bool images_given) {
   Effects& e = scene.effects;
@@ -39,6 +75,10 @@ void cross_check(TableReader& root, Scene& scene, bool images_given) {
   if (images_given && !scene.output.images && scene.output.previews && !m.has_voxel_size) {
     output.warning("previews", "there is nothing to preview without images or masks");
   }
+  if (scene.cells.empty()) {
+    root.warning("cell", "the scene has no [[cell]]: the frames show no cells");
+  }
+  check_frame_against_cells(root, scene);
   const bool obstacles = !scene.obstacles.empty() || scene.info.walls;
   if (obstacles && !e.collisions.obstacle && e.mechanics) {
     root.warning(scene.obstacles.empty() ? "scene" : "obstacle",

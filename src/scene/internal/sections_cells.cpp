@@ -1,6 +1,7 @@
 // [[cell]] with its body, [cell.filopodia], [[cell.filopodium]], [cell.trajectory]; and
 // [[obstacle]].
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <numbers>
@@ -61,6 +62,27 @@ TipForceSpec read_tip_force(TableReader& parent, const TipForceSpec& fallback) {
   return f;
 }
 
+// Meshing cost grows as (size / mesh_size)³ and the mesher cannot be stopped half-way: a mesh
+// size that would give more than a million tetrahedra is said before meshing starts, with the
+// estimate. The mesher's tetrahedra have mean edge ≈ mesh_size, and a fine mesh holds 1.05
+// regular tetrahedra's worth per volume (a 2.5 µm ball: 4713 tetrahedra at 0.5 µm, 21391 at
+// 0.3 µm, against 4442 and 20566 regular ones).
+constexpr double kLargeMeshTets = 1e6;
+
+void warn_about_mesh_size(TableReader& t, const BodySpec& b) {
+  const double volume = 4.0 / 3.0 * std::numbers::pi * b.radii_um.prod();
+  const double regular_tet = std::pow(b.mesh_size_um, 3) / (6.0 * std::numbers::sqrt2);
+  const double tets = 1.05 * volume / regular_tet;
+  if (tets > kLargeMeshTets) {
+    char count[32];
+    std::snprintf(count, sizeof(count), "%.2g", tets);
+    t.warning("mesh_size", "gives about " + std::string(count) +
+                               " tetrahedra (more than 10^6): meshing takes minutes and every "
+                               "step solves for all their nodes; doubling mesh_size gives 8 "
+                               "times fewer");
+  }
+}
+
 BodySpec read_body(TableReader& cell, const std::filesystem::path& base_dir) {
   TableReader t = cell.table("body");
   BodySpec b;
@@ -79,7 +101,7 @@ BodySpec read_body(TableReader& cell, const std::filesystem::path& base_dir) {
   const bool analytic = b.shape != BodyShape::mesh;
   if (radii && radius) {
     t.error("radius", "give either body.radii or body.radius, not both");
-  } else if (analytic && !radii && !radius) {
+  } else if (analytic && !radii && !radius && !t.failed("radii") && !t.failed("radius")) {
     t.error("radii",
             "required key is missing (semi-axes such as [\"7 um\", \"5.5 um\", \"4 um\"], "
             "or body.radius)");
@@ -109,6 +131,7 @@ BodySpec read_body(TableReader& cell, const std::filesystem::path& base_dir) {
   if (analytic && b.roughness_amplitude_um >= b.radii_um.minCoeff() && b.radii_um.minCoeff() > 0) {
     rough.error("amplitude", "must be smaller than the smallest semi-axis");
   }
+  if (analytic && !t.failed("") && b.radii_um.minCoeff() > 0) warn_about_mesh_size(t, b);
   t.finish();
   return b;
 }
@@ -181,7 +204,7 @@ void check_shifts(TableReader& t, const TrajectorySpec& tr, const BodySpec& body
       const double per_step = distance / ((w.frame - previous.frame) * double(steps_per_frame));
       if (per_step > tr.max_shift_per_step_um * (1.0 + 1e-12)) {
         t.error("waypoints", which + " needs a shift of " +
-                                 format_quantity(per_step, Dimension::length) +
+                                 format_rounded(per_step, Dimension::length) +
                                  " per step from frame " + std::to_string(previous.frame) +
                                  ", above max_shift_per_step = " +
                                  format_quantity(tr.max_shift_per_step_um, Dimension::length));
@@ -191,8 +214,38 @@ void check_shifts(TableReader& t, const TrajectorySpec& tr, const BodySpec& body
   }
 }
 
+// Waypoints a run never reaches, or that take the centre out of the domain: legal (a cell may
+// leave the field of view on purpose), but worth a word.
+void warn_about_waypoints(TableReader& t, const TrajectorySpec& tr, const SceneInfo& info,
+                          bool domain_known) {
+  const int last = info.frames - 1;
+  for (std::size_t i = 0; i < tr.waypoints.size(); ++i) {
+    const Waypoint& w = tr.waypoints[i];
+    const std::string which = "waypoints[" + std::to_string(i + 1) + "]";
+    if (info.frames > 0 && w.frame > last) {
+      t.warning("waypoints", which + " is at frame " + std::to_string(w.frame) +
+                                 ", after the last frame (" + std::to_string(last) +
+                                 "): the run ends before the core gets there");
+      break;  // the later ones are later still
+    }
+    const bool inside = (w.position_um.array() >= info.domain_min_um.array()).all() &&
+                        (w.position_um.array() <= info.domain_max_um.array()).all();
+    if (domain_known && !inside) {
+      std::string at;
+      for (int k = 0; k < 3; ++k) {
+        at += (k ? ", " : "") + format_rounded(w.position_um[k], Dimension::length);
+      }
+      t.warning("waypoints", which + " at [" + at +
+                                 "] is outside the domain: the cell's centre leaves the imaged "
+                                 "volume" +
+                                 (info.walls ? ", and the walls hold its body back" : ""));
+    }
+  }
+}
+
 TrajectorySpec read_trajectory(TableReader& cell, const BodySpec& body, bool mechanics,
-                               int steps_per_frame) {
+                               const SceneInfo& info, bool domain_known) {
+  const int steps_per_frame = info.steps_per_frame;
   TableReader t = cell.table("trajectory");
   TrajectorySpec tr;
   if (!t.present() && mechanics) {
@@ -226,7 +279,9 @@ TrajectorySpec read_trajectory(TableReader& cell, const BodySpec& body, bool mec
                                format_quantity(reach, Dimension::length) +
                                "): the driven core must leave free nodes around it to deform");
   }
-  if (mechanics) check_shifts(t, tr, body, steps_per_frame);
+  // Shifts are measured from body.center: not when the body already failed.
+  if (mechanics && !cell.failed("body")) check_shifts(t, tr, body, steps_per_frame);
+  if (mechanics) warn_about_waypoints(t, tr, info, domain_known);
   t.finish();
   return tr;
 }
@@ -244,7 +299,7 @@ void check_material(TableReader& t, std::string_view key, const std::string& nam
 
 // The initial centre must lie in the domain; with walls, the whole (analytic) body too.
 void check_inside_domain(TableReader& t, const BodySpec& body, const SceneInfo& info) {
-  if (!t.has("body")) return;
+  if (!t.has("body") || t.failed("body")) return;
   TableReader b = t.table("body");
   if (!b.has("center")) return;
   const bool inside = (body.center_um.array() >= info.domain_min_um.array()).all() &&
@@ -293,7 +348,9 @@ void read_cells(TableReader& root, Scene& scene, const std::filesystem::path& ba
     c.material = t.string("material", true).value_or("");
     check_material(t, "material", c.material, scene);
     c.body = read_body(t, base_dir);
-    check_inside_domain(t, c.body, scene.info);
+    // A domain that failed (or a missing [scene]) has no bounds to check the centre against.
+    const bool domain_known = !root.failed("scene", false) && !root.failed("scene.domain");
+    if (domain_known) check_inside_domain(t, c.body, scene.info);
     c.filopodia = read_filopodia(t);
     c.explicit_filopodia = read_explicit_filopodia(t, c.filopodia);
     if (c.filopodia.count > 0) {
@@ -309,7 +366,7 @@ void read_cells(TableReader& root, Scene& scene, const std::filesystem::path& ba
       t.warning(t.has("filopodia") ? "filopodia" : "filopodium",
                 "is set but effects.filopodia is off");
     }
-    c.trajectory = read_trajectory(t, c.body, scene.effects.mechanics, scene.info.steps_per_frame);
+    c.trajectory = read_trajectory(t, c.body, scene.effects.mechanics, scene.info, domain_known);
     t.finish();
     scene.cells.push_back(std::move(c));
   }

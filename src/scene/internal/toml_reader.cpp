@@ -75,6 +75,10 @@ void TableReader::error(std::string_view key, std::string message) const {
   context_->diagnostics->error(key.empty() ? location() : location(key), std::move(message));
 }
 
+bool TableReader::failed(std::string_view key, bool or_below) const {
+  return context_->diagnostics->has_error_at(key.empty() ? path_ : key_path(key), or_below);
+}
+
 void TableReader::warning(std::string_view key, std::string message) const {
   context_->diagnostics->warning(key.empty() ? location() : location(key), std::move(message));
 }
@@ -415,7 +419,11 @@ void TableReader::finish() {
     if (known) continue;
     std::string message = "unknown key `" + std::string(k.str()) + "`";
     const std::string near = nearest(k.str(), asked_);
-    if (!near.empty()) message += " (did you mean `" + near + "`?)";
+    // A misspelt required key is one mistake: its "missing" error goes, this one says so.
+    if (!near.empty()) {
+      const bool required = context_->diagnostics->remove_error(key_path(near), kMissingKey);
+      message += " (did you mean `" + near + "`?" + (required ? " It is required." : "") + ")";
+    }
     context_->diagnostics->error(at(context_->file, k.source(), key_path(k.str())), message);
   }
 }

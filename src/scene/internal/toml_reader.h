@@ -22,6 +22,9 @@
 
 namespace filosim::scene_internal {
 
+/// How every message about an absent required key starts (a misspelt key replaces it).
+inline constexpr std::string_view kMissingKey = "required key is missing";
+
 struct ReadContext {
   std::string file;  ///< as shown in messages
   DiagnosticList* diagnostics = nullptr;
@@ -75,6 +78,8 @@ class TableReader {
   void finish();
 
   void error(std::string_view key, std::string message) const;
+  /// Whether an error was reported at the key, or (or_below) inside it.
+  bool failed(std::string_view key, bool or_below = true) const;
   void warning(std::string_view key, std::string message) const;
 
  private:
