@@ -213,6 +213,51 @@ TEST(Obstacles, SpheresByGjk) {
   expect_both_checked(both, "spheres");
 }
 
+// A body sunk into a sphere obstacle: the sphere's margin is its radius, so GJK measures the
+// sinking without EPA, and its point on the sphere lies behind the body's triangle because it
+// is sunk. Every row still has the signed distance and pushes the body out: a triangle of the
+// body's flat bottom face-on over the sphere's top (where that point is directly behind the
+// triangle, which used to flip the row), and the triangles of a sunk ellipsoid.
+TEST(Obstacles, ABodySunkIntoASphereIsPushedOut) {
+  const double radius = 3.0;
+  Surface flat;
+  flat.triangles = Mat3Xi(3, 1);
+  flat.triangles.col(0) = Vec3i(0, 2, 1);  // facing down
+  flat.triangle_tet = {0};
+  flat.nodes = {0, 1, 2};
+  Mat3X bottom(3, 3);
+  bottom << -0.3, 0.3, 0.0, -0.2, -0.2, 0.3, 0.0, 0.0, 0.0;
+  Scenario s;
+  for (const double sunk : {0.05, 0.2}) {
+    const Vec3 centre(0.2, -0.1, -1.0 - radius + sunk);
+    ObstacleSpec sphere;
+    sphere.shape = ObstacleShape::sphere;
+    sphere.center_um = centre;
+    sphere.radius_um = radius;
+    ProximityLayer layer({kAlarm, {false, false, false, false, true}});
+    const int ellipsoid = layer.add_body(1, s.body.surface, s.body.positions);
+    const Mat3X face_on = bottom.colwise() + Vec3(centre.x(), centre.y(), -1.0);
+    const int triangle = layer.add_body(2, flat, face_on);
+    layer.add_obstacle(sphere);
+    int below = 0;
+    for (const Contact& c : layer.detect()) {
+      const oracle::Triangle t =
+          c.a.component == ellipsoid
+              ? s.triangle(c.a.primitive)
+              : oracle::Triangle{face_on.col(0), face_on.col(2), face_on.col(1)};
+      const auto closest = oracle::point_triangle(centre, t);
+      EXPECT_NEAR(c.gap_um, closest.distance - radius, 1e-6) << c.a.component << " " << sunk;
+      EXPECT_GT(c.normal.dot(centre - c.a.point_um), 0.0) << c.a.component << " " << sunk;
+      if (c.a.component == triangle) {
+        EXPECT_NEAR(c.gap_um, -sunk, 1e-9);
+        EXPECT_LT((c.normal - Vec3(0, 0, -1)).norm(), 1e-9);
+        ++below;
+      }
+    }
+    EXPECT_EQ(below, 1) << sunk;
+  }
+}
+
 // The box of BoxByGjk as a triangle mesh file, in `format`.
 void write_box_mesh(const std::string& path, const std::string& format, const Vec3& c,
                     const Vec3& h) {

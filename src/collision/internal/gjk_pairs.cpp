@@ -109,7 +109,13 @@ std::optional<PairGeometry> triangle_convex(GjkQuery& gjk, const TriangleVertice
   triangle_point(triangle, r.point_on_a, &g.weights_a, &g.point_a);
   g.point_b = r.point_on_b;
   g.normal = -r.normal_on_b;
-  if (!r.used_epa && directly_behind(g.point_b, g.point_a, outward_normal(triangle), kLateral)) {
+  // The obstacle's point behind the triangle while the surfaces are apart: it reached into the
+  // body through a neighbouring triangle. Where they overlap (a shape with a margin, a sphere's
+  // is its radius, is sunk less than that), GJK's direction and negative distance are already
+  // the penetration, and its point lies behind the triangle because it is sunk: flipping it
+  // pulled a body pressed onto a sphere obstacle in (impulses of 1e8 pN).
+  if (!r.used_epa && r.distance > 0.0 &&
+      directly_behind(g.point_b, g.point_a, outward_normal(triangle), kLateral)) {
     g.normal = r.normal_on_b;
   }
   return g;
