@@ -11,6 +11,7 @@ filosim_add_test_suite(geometry
     test_closest_points.cpp
     test_mesh_implicit.cpp
     test_mesh_import.cpp
+    test_obstacle_distance.cpp
     test_surface_extraction.cpp
     test_tet_locator.cpp
     test_tet_mesh_measures.cpp
