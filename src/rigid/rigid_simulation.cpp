@@ -11,8 +11,8 @@
 #include "collision/scene_proximity.h"
 #include "common/random.h"
 #include "common/stopwatch.h"
-#include "rigid/body_hull.h"
 #include "rigid/body_inertia.h"
+#include "rigid/body_shape.h"
 #include "rigid/capsule_chain.h"
 #include "rigid/pair_filter.h"
 #include "rigid/rigid_world.h"
@@ -27,9 +27,14 @@ namespace {
 Vec3 eig(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 btVector3 bt(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
-// One cell body as a rigid body: its hull, mass properties and the nodes in its own frame.
+// A body whose convex hull lies farther above its surface than this is decomposed into convex
+// pieces (body_shape.h): five contact distances of the paper scenes, a tenth of their
+// roughness.
+constexpr double kConcavityToleranceUm = 0.05;
+
+// One cell body as a rigid body: its shape, mass properties and the nodes in its own frame.
 struct RigidCell {
-  BodyHull hull;
+  BodyShape shape;
   std::unique_ptr<btRigidBody> body;
   Mat3X local_nodes;  ///< rest positions in the body frame
   std::optional<TrajectoryDrive> drive;
@@ -159,12 +164,12 @@ void RigidSimulation::Impl::build_cells() {
     pose.linear() = inertia.principal_axes;
     pose.translation() = g.rest_centroid_um;
     RigidCell cell;
-    cell.hull = make_body_hull(g, pose.inverse(), margin);
+    cell.shape = make_body_shape(g, pose.inverse(), margin, kConcavityToleranceUm);
     cell.local_nodes = pose.inverse() * g.mesh.rest_positions;
     cell.physical_mass = density * inertia.volume_um3;
     const double scale = report.scaling.mass_scale;
     btRigidBody::btRigidBodyConstructionInfo info(
-        scale * cell.physical_mass, nullptr, cell.hull.shape.get(),
+        scale * cell.physical_mass, nullptr, cell.shape.shape.get(),
         bt(scale * density * inertia.principal_moments_um5));
     const Quat orientation(inertia.principal_axes);
     info.m_startWorldTransform = btTransform(
@@ -183,8 +188,9 @@ void RigidSimulation::Impl::build_cells() {
                        Trajectory(g.rest_centroid_um, scene.cells[i].trajectory.waypoints),
                        orientation, scene.info.steps_per_frame * scene.info.time_step_s);
     for (Eigen::Index n = 0; n < g.mesh.node_count(); ++n) cell.all_nodes.push_back(n);
-    report.bodies.push_back(
-        {"convex hull", cell.hull.hull_vertices, cell.hull.concavity_um, cell.physical_mass});
+    report.bodies.push_back({cell.shape.kind, static_cast<int>(cell.shape.pieces.size()),
+                             cell.shape.hull_vertices, cell.shape.hull_concavity_um,
+                             cell.shape.concavity_um, cell.physical_mass});
     cells.push_back(std::move(cell));
   }
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The rigid-body baseline's stepper (solver.engine = "rigid"; docs/architecture.md, "Rigid
-// baseline"): the scene's cells as rigid bodies (convex hulls, body_hull.h) driven along their
+// baseline"): the scene's cells as rigid bodies (convex shapes, body_shape.h) driven along their
 // trajectories (trajectory_drive.h), filopodia as sprung capsule chains (capsule_chain.h),
 // obstacles as static bodies, all in one Bullet dynamics world stepped by its
 // sequential-impulse solver in substeps (rigid_scaling.h). It answers what the pipeline reads
@@ -25,10 +25,12 @@
 namespace filosim::rigid {
 
 struct BodyShapeReport {
-  std::string shape;  ///< "convex hull"
+  std::string shape;  ///< "convex hull" or "compound" (body_shape.h)
+  int pieces = 0;     ///< a compound's convex pieces (0 for a hull)
   int hull_vertices = 0;
-  double concavity_um = 0.0;  ///< body_hull.h
-  double mass_mg = 0.0;       ///< physical (before scaling)
+  double hull_concavity_um = 0.0;  ///< how far the surface lies below its convex hull
+  double concavity_um = 0.0;       ///< the same for the shape used
+  double mass_mg = 0.0;            ///< physical (before scaling)
 };
 
 struct RigidReport {

@@ -1,8 +1,8 @@
-# The rigid baseline: the capsule chain against the beam, rigid bodies that never deform, and
-# (label "scene") the rigid engine through the CLI on every paper and example scene, two rigid
-# cells driven into each other, filosim compare on a small scene.
+# The rigid baseline: body shapes and mass, the capsule chain against the beam, rigid bodies that
+# never deform, and (label "scene") the rigid engine through the CLI on every paper and example
+# scene, two rigid cells driven into each other, filosim compare on a small scene.
 filosim_add_test_suite(rigid
-  SOURCES test_capsule_chain.cpp test_rigid_bodies.cpp
+  SOURCES test_body_shape.cpp test_capsule_chain.cpp test_rigid_bodies.cpp
   LIBS filosim::rigid filosim::geometry filosim::scene)
 
 filosim_add_test_suite(rigid_runs

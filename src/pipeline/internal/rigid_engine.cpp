@@ -28,8 +28,10 @@ class RigidEngine final : public MechanicsEngine {
     for (std::size_t c = 0; c < geometry_.cells.size(); ++c) {
       mesh["cells"][c]["core_nodes"] = sim_.core_nodes(static_cast<int>(c)).size();
       mesh["cells"][c]["rigid_shape"] = r.bodies[c].shape;
+      mesh["cells"][c]["shape_pieces"] = r.bodies[c].pieces;
       mesh["cells"][c]["hull_vertices"] = r.bodies[c].hull_vertices;
-      mesh["cells"][c]["hull_concavity_um"] = r.bodies[c].concavity_um;
+      mesh["cells"][c]["hull_concavity_um"] = r.bodies[c].hull_concavity_um;
+      mesh["cells"][c]["shape_concavity_um"] = r.bodies[c].concavity_um;
     }
     for (std::size_t f = 0; f < geometry_.filopodia.size(); ++f) {
       mesh["filopodia"][f]["chain_time_constant_s"] = r.chain_time_constants_s[f];
