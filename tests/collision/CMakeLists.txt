@@ -18,7 +18,7 @@ set_tests_properties(collision.bullet_user_builds_against_installed_headers PROP
 # Mesh obstacles in whole runs through the CLI, audited from the exported meshes (label
 # "scene": about 10 s).
 filosim_add_test_suite(collision_runs
-  SOURCES test_mesh_obstacle_runs.cpp box_mesh.cpp test_shapes.cpp
+  SOURCES test_mesh_obstacle_runs.cpp box_mesh.cpp test_shapes.cpp oracle.cpp
   LIBS filosim_app_test_process filosim_pipeline_test_scenes filosim_scene_audit filosim::geometry
        ext::nlohmann_json
   LABELS scene)

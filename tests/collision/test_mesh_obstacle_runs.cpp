@@ -1,20 +1,24 @@
 // Mesh obstacles hold in whole runs through the CLI (issue 22): a sphere pushed 1.1 µm into a
 // box, and two filopodia pressed onto its top and over its edge, with the box given as OBJ or
-// STL, coarse (12 faces) or fine (972), and as the exact box shape for reference. Each run's
-// exported meshes are audited against the box (as a body of 6 tetrahedra, by the independent
-// interpenetration audit of tests/support): no point of a cell deeper in it than 0.02 µm, and
-// the run's own report says the same. Before the fix the OBJ box diverged at the first contact
-// (2e10 pN; 4.1 GB for the fine box).
+// STL, coarse (12 faces) or fine (972), and as the exact box shape for reference; the sphere
+// also into a curved mesh (1280 faces) and the sphere obstacle it approximates. Each run's
+// exported meshes are audited against the obstacle (the box or mesh as a body of tetrahedra, by
+// the independent interpenetration audit of tests/support; the sphere by its closed form): no
+// point of a cell deeper in it than 0.02 µm, and the run's own report says the same. Before the
+// fix the OBJ box diverged at the first contact (2e10 pN; 4.1 GB for the fine box), and the
+// sphere obstacle's force spiked to 1e8 pN.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "app/process.h"
 #include "box_mesh.h"
+#include "oracle.h"
 #include "pipeline/small_scene.h"
 #include "support/run_outputs.h"
 #include "test_shapes.h"
@@ -118,6 +122,8 @@ struct Obstacle {
   std::vector<Face> faces;  ///< written to obstacle.<ext> when `format` is a mesh one
   std::string format;       ///< "", "obj", "stl-ascii", "stl-binary"
   AuditBody solid;          ///< what the audit measures against
+  /// Instead of `solid`, where set: the smallest signed distance of a frame's cells to it.
+  std::function<double(const AuditFrame&)> distance;
 };
 
 Obstacle exact_box(const Box& box) {
@@ -126,12 +132,14 @@ Obstacle exact_box(const Box& box) {
               "\nhalf_extents = " + toml_vector(0.5 * (box.hi - box.lo)) + "\n",
           {},
           "",
-          audit_solid(surface, 0.5 * (box.lo + box.hi))};
+          audit_solid(surface, 0.5 * (box.lo + box.hi)),
+          {}};
 }
 
 Obstacle mesh(const std::vector<Face>& faces, const std::string& format, const Vec3& centre) {
   const std::string file = format == "obj" ? "obstacle.obj" : "obstacle.stl";
-  return {"shape = \"mesh\"\nfile = \"" + file + "\"\n", faces, format, audit_solid(faces, centre)};
+  return {
+      "shape = \"mesh\"\nfile = \"" + file + "\"\n", faces, format, audit_solid(faces, centre), {}};
 }
 
 struct Outcome {
@@ -166,6 +174,10 @@ Outcome run_against(const std::string& name, const std::string& cell, const Obst
   const std::string solid_name = "cell" + std::to_string(kBoxLabel);
   for (const int f : mesh_frames(out)) {
     AuditFrame frame = read_mesh_frame(out, f);
+    if (obstacle.distance) {
+      o.audited_um = std::min(o.audited_um, obstacle.distance(frame));
+      continue;
+    }
     frame.bodies.push_back(obstacle.solid);
     for (const PairSeparation& p : audit_frame(frame)) {
       if (p.a == solid_name || p.b == solid_name) {
@@ -232,7 +244,7 @@ TEST(MeshObstacleRuns, FilopodiaPressedOnAMeshBoxAndOverItsEdgeStayOutside) {
 }
 
 // A curved mesh, every edge a convex fold: a ball of radius 4 µm (a subdivided icosahedron of
-// 1280 faces) with its top where the box's was.
+// 1280 faces) with its top where the box's was; and the ball as a sphere obstacle.
 TEST(MeshObstacleRuns, ASpherePushedIntoACurvedMeshStaysOutside) {
   const Vec3 centre(0, 0, -4);
   const filosim::test::TestBody ball = ellipsoid_body(3, Vec3::Constant(4.0), centre);
@@ -243,8 +255,30 @@ TEST(MeshObstacleRuns, ASpherePushedIntoACurvedMeshStaysOutside) {
         {ball.positions.col(t(0, k)), ball.positions.col(t(1, k)), ball.positions.col(t(2, k))});
   }
   ASSERT_EQ(faces.size(), 1280u);
-  expect_held(run_against("sphere-curved-obj-1280", kSphereCell, mesh(faces, "obj", centre)),
-              "curved");
+  const Outcome curved =
+      run_against("sphere-curved-obj-1280", kSphereCell, mesh(faces, "obj", centre));
+  expect_held(curved, "curved");
+  // The ball itself, by GJK (its margin is its radius), audited by the closed form: the
+  // distance of each boundary triangle of the cell from the centre, minus the radius.
+  Obstacle ball_shape;
+  ball_shape.toml = "shape = \"sphere\"\ncenter = " + toml_vector(centre) + "\nradius = \"4 um\"\n";
+  ball_shape.distance = [&](const AuditFrame& frame) {
+    double nearest = INFINITY;
+    for (const AuditBody& b : frame.bodies) {
+      const Mat3Xi t = boundary_triangles(b.tets);
+      for (Eigen::Index k = 0; k < t.cols(); ++k) {
+        const oracle::Triangle tri{b.nodes.col(t(0, k)), b.nodes.col(t(1, k)),
+                                   b.nodes.col(t(2, k))};
+        nearest = std::min(nearest, oracle::point_triangle(centre, tri).distance - 4.0);
+      }
+    }
+    return nearest;
+  };
+  const Outcome exact = run_against("sphere-ball", kSphereCell, ball_shape);
+  expect_held(exact, "ball");
+  // The mesh is inscribed in the ball, its faces up to 0.02 µm inside: about the same force.
+  ASSERT_FALSE(curved.force_pn.empty() || exact.force_pn.empty());
+  EXPECT_NEAR(curved.force_pn.back(), exact.force_pn.back(), 0.03 * exact.force_pn.back());
 }
 
 }  // namespace
