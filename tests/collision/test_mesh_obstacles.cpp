@@ -6,7 +6,10 @@
 // up at the first contact.
 #include <gtest/gtest.h>
 
+#include <btBulletCollisionCommon.h>
+
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "box_mesh.h"
@@ -43,13 +46,13 @@ class MeshObstacle : public ::testing::TestWithParam<MeshCase> {};
 // A body sunk 0.05 µm into the top, over the diagonal that splits the coarse top in two and
 // over many edges and vertices of the finer ones: every triangle within the alarm distance of
 // the top gets one row, straight down into the obstacle, with its lowest vertex's height as
-// the gap; nothing pushes sideways or pulls in.
-TEST_P(MeshObstacle, EachBodyTriangleOverAFlatSideGetsOneRowStraightOut) {
+// the gap; nothing pushes sideways or pulls in. `add` adds the obstacle to the layer.
+void expect_one_row_straight_out(const std::function<void(ProximityLayer&)>& add) {
   const test::TestBody body =
       test::ellipsoid_body(3, Vec3(1.2, 1.0, 0.8), Vec3(0.1, 0.07, 0.8 - 0.05));
   ProximityLayer layer({kAlarm, {false, false, false, false, true}});
   const int id = layer.add_body(1, body.surface, body.positions);
-  layer.add_obstacle(mesh_spec(GetParam()));
+  add(layer);
   std::map<int, const Contact*> of_triangle;
   for (const Contact& c : layer.detect()) {
     ASSERT_EQ(c.a.component, id);
@@ -74,6 +77,25 @@ TEST_P(MeshObstacle, EachBodyTriangleOverAFlatSideGetsOneRowStraightOut) {
   }
   EXPECT_GT(sunk, 3);
   EXPECT_GT(near, 20);
+}
+
+TEST_P(MeshObstacle, EachBodyTriangleOverAFlatSideGetsOneRowStraightOut) {
+  expect_one_row_straight_out(
+      [](ProximityLayer& layer) { layer.add_obstacle(mesh_spec(GetParam())); });
+}
+
+// The same faces as a Bullet user's own btBvhTriangleMeshShape: the same rows.
+TEST(MeshObstacleOfABulletUser, EachBodyTriangleOverAFlatSideGetsOneRowStraightOut) {
+  btTriangleMesh mesh;
+  for (const test::Face& f : test::box_surface(kLo, kHi, 9)) {
+    mesh.addTriangle(btVector3(f[0].x(), f[0].y(), f[0].z()),
+                     btVector3(f[1].x(), f[1].y(), f[1].z()),
+                     btVector3(f[2].x(), f[2].y(), f[2].z()));
+  }
+  btBvhTriangleMeshShape shape(&mesh, true);
+  btCollisionObject object;
+  object.setCollisionShape(&shape);
+  expect_one_row_straight_out([&](ProximityLayer& layer) { layer.add_collision_object(object); });
 }
 
 // A capsule lying along the top's +x edge, outside the box in the 45° wedge between the top
