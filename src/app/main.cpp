@@ -155,7 +155,10 @@ int validate(const std::vector<std::string>& args) {
   po::notify(vm);
   const filosim::Scene scene = filosim::load_scene(vm["scene"].as<std::string>());
   print_warnings(scene);
-  filosim::check_scene_geometry(scene);
+  // The cost goes to stderr: stdout is the resolved scene, itself a valid scene file.
+  for (const std::string& line : filosim::describe(filosim::check_scene_geometry(scene))) {
+    filosim::log_info("estimate: " + line);
+  }
   std::cout << filosim::write_resolved_scene(scene);
   return kOk;
 }

@@ -16,6 +16,7 @@ filosim_add_module(geometry
     mesh_import.cpp
     mesh_quality.cpp
     obstacle_distance.cpp
+    run_estimate.cpp
     surface_extraction.cpp
     surface_normals.cpp
     surface_sampling.cpp

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "geometry/run_estimate.h"
 #include "scene/scene.h"
 
 namespace filosim {
@@ -27,7 +28,8 @@ void run_pipeline(const Scene& scene, const RunOptions& options);
 void compare_engines(const Scene& scene, const RunOptions& options);
 
 /// What `filosim validate` adds to the loader's checks: the geometry is built (meshes read,
-/// cells placed, filopodia fitted), so geometric errors are reported before a run.
-void check_scene_geometry(const Scene& scene);
+/// cells placed, filopodia fitted), so geometric errors are reported before a run. Returns
+/// what the run will cost (docs/scene-format.md, "Risky scenes").
+RunEstimate check_scene_geometry(const Scene& scene);
 
 }  // namespace filosim

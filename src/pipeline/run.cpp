@@ -243,8 +243,10 @@ void pipeline_internal::run_scene(const Scene& scene, const RunOptions& options,
   run.execute();
 }
 
-void check_scene_geometry(const Scene& scene) {
-  check_obstacle_clearance(scene, build_geometry(scene));
+RunEstimate check_scene_geometry(const Scene& scene) {
+  const Geometry geometry = build_geometry(scene);
+  check_obstacle_clearance(scene, geometry);
+  return estimate_run(scene, geometry);
 }
 
 }  // namespace filosim

@@ -305,5 +305,21 @@ TEST(SceneChecks, AHugeMeshIsAnnouncedBeforeMeshingAndASecondInterruptEndsIt) {
       << r.err;
 }
 
+// validate says what the run costs, on stderr; stdout stays the resolved scene.
+TEST(SceneChecks, ValidatePrintsTheRunsSize) {
+  CheckScene s;
+  s.filopodia =
+      R"(filopodia = { count = 2, material = "fil", length = "2 um", radius = "0.15 um" })";
+  const ProcessResult r = validated("estimate", s.toml());
+  EXPECT_NE(r.err.find("estimate: bodies: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("filopodia: 2 with "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" steps"), std::string::npos) << r.err;
+  // 16 × 12 × 10 µm at 0.5 × 0.5 × 1 µm; image, SEG, TRA and FIL at 2 bytes a voxel, 3 frames.
+  EXPECT_NE(r.err.find("frames: 32 x 24 x 10 voxels, 0.0614 MB each, 0.184 MB in all"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.out.find("estimate: "), std::string::npos);
+}
+
 }  // namespace
 }  // namespace filosim::test
