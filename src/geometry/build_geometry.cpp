@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/interrupt.h"
 #include "geometry/cell_body.h"
 #include "geometry/clearance_world.h"
 #include "geometry/filopodia_placement.h"
@@ -70,6 +71,7 @@ Geometry build_geometry(const Scene& scene) {
   int next_label = 1;
   for (std::size_t k = 0; k < scene.cells.size(); ++k) {
     CellGeometry body = build_cell_body(scene, scene.cells[k]);
+    check_interrupt();  // a Ctrl-C during meshing stops before the next cell's
     if (const auto c = world.body_conflict(body.mesh, body.surface)) {
       body_conflict_error(scene, k, *c);
     }
