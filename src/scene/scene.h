@@ -199,6 +199,12 @@ struct TrajectorySpec {
   bool operator==(const TrajectorySpec&) const = default;
 };
 
+/// The core radius of a trajectory that does not give one: 0.3 × the smallest semi-axis; 0 for
+/// a mesh body (the geometry resolves it from the mesh).
+inline double default_core_radius(const BodySpec& body) {
+  return body.shape == BodyShape::mesh ? 0.0 : 0.3 * body.radii_um.minCoeff();
+}
+
 struct CellSpec {
   int label = 0;  ///< 1, 2, ... in file order
   std::string name;

@@ -1,5 +1,6 @@
 #include "scene/writer.h"
 
+#include <toml++/toml.h>
 #include <sstream>
 
 #include "common/units.h"
@@ -9,13 +10,14 @@ namespace {
 
 std::string q(double v, Dimension d) { return "\"" + format_quantity(v, d) + "\""; }
 std::string num(double v) { return format_double(v); }
+// A basic string (or quoted key) through toml++'s own escaping, so that any text the loader
+// accepted (control characters, quotes, non-ASCII) reads back unchanged. Single-line and
+// double-quoted only: the writer's output stays one line per key; UTF-8 is kept as it is.
 std::string str(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
+  std::ostringstream out;
+  out << toml::toml_formatter{toml::value<std::string>{s},
+                              toml::format_flags::allow_unicode_strings};
+  return out.str();
 }
 std::string boolean(bool b) { return b ? "true" : "false"; }
 std::string vec(const Vec3& v, Dimension d) {
@@ -98,10 +100,9 @@ void cell(std::ostream& out, const CellSpec& c, bool mechanics) {
   const FilopodiaSpec& f = c.filopodia;
   out << "\n[cell.filopodia]\ncount = " << f.count << "\n";
   if (!f.material.empty()) out << "material = " << str(f.material) << "\n";
-  if (f.count > 0) {
-    out << "length = " << range(f.length_um, Dimension::length)
-        << "\nradius = " << range(f.radius_um, Dimension::length) << "\n";
-  }
+  // Required with count > 0, optional (and unused) with none: written when given.
+  if (f.length_um != Range{}) out << "length = " << range(f.length_um, Dimension::length) << "\n";
+  if (f.radius_um != Range{}) out << "radius = " << range(f.radius_um, Dimension::length) << "\n";
   out << "segment_length = " << q(f.segment_length_um, Dimension::length)
       << "\nbend = " << range(f.bend_rad, Dimension::angle)
       << "\nspread = " << q(f.spread_rad, Dimension::angle)
@@ -118,13 +119,20 @@ void cell(std::ostream& out, const CellSpec& c, bool mechanics) {
     tip_force(out, "cell.filopodium", e.tip_force);
   }
   const TrajectorySpec& t = c.trajectory;
-  if (!mechanics && t.waypoints.empty()) return;
-  out << "\n[cell.trajectory]\nwaypoints = [\n";
-  for (const auto& w : t.waypoints) {
-    out << "  { frame = " << w.frame << ", position = " << vec(w.position_um, Dimension::length)
-        << " },\n";
+  // Without mechanics the trajectory is optional and unused; it is written when the scene gave
+  // any of it, so that it loads back the same.
+  const TrajectorySpec unset{{}, TrajectorySpec{}.max_shift_per_step_um, default_core_radius(b)};
+  if (!mechanics && t == unset) return;
+  out << "\n[cell.trajectory]\n";
+  if (!t.waypoints.empty()) {  // an empty array would not read as an array of tables
+    out << "waypoints = [\n";
+    for (const auto& w : t.waypoints) {
+      out << "  { frame = " << w.frame << ", position = " << vec(w.position_um, Dimension::length)
+          << " },\n";
+    }
+    out << "]\n";
   }
-  out << "]\nmax_shift_per_step = " << q(t.max_shift_per_step_um, Dimension::length) << "\n";
+  out << "max_shift_per_step = " << q(t.max_shift_per_step_um, Dimension::length) << "\n";
   if (t.core_radius_um > 0.0)
     out << "core_radius = " << q(t.core_radius_um, Dimension::length) << "\n";
 }
@@ -156,10 +164,9 @@ void obstacle(std::ostream& out, const ObstacleSpec& o) {
 void microscope(std::ostream& out, const Scene& s) {
   const MicroscopeSpec& m = s.microscope;
   out << "\n[microscope]\n";
-  if (m.has_voxel_size) {
-    out << "voxel_size = " << vec(m.voxel_size_um, Dimension::length) << "\nsize = " << ivec(m.size)
-        << "\n";
-  }
+  if (m.has_voxel_size) out << "voxel_size = " << vec(m.voxel_size_um, Dimension::length) << "\n";
+  // Resolved from the voxel size, or as given: a size without a voxel size is kept too.
+  if (m.size != Vec3i::Zero()) out << "size = " << ivec(m.size) << "\n";
   out << "oversampling = " << ivec(m.oversampling) << "\n";
   const PsfSpec& p = m.psf;
   out << "\n[microscope.psf]\nmodel = "
@@ -167,9 +174,11 @@ void microscope(std::ostream& out, const Scene& s) {
           : p.model == PsfModel::file    ? "\"file\""
                                          : "\"gaussian\"")
       << "\n";
-  if (p.model == PsfModel::file && !p.file.empty()) {
-    out << "file = " << str(p.file) << "\nvoxel_size = " << vec(p.voxel_size_um, Dimension::length)
-        << "\n";
+  // With blur off both are optional, each on its own: a voxel size the scene left out stays out
+  // (zero would not load back).
+  if (p.model == PsfModel::file && !p.file.empty()) out << "file = " << str(p.file) << "\n";
+  if (p.model == PsfModel::file && p.voxel_size_um != Vec3::Zero()) {
+    out << "voxel_size = " << vec(p.voxel_size_um, Dimension::length) << "\n";
   }
   out << "numerical_aperture = " << num(p.numerical_aperture)
       << "\nemission_wavelength = " << q(p.emission_wavelength_um, Dimension::length)

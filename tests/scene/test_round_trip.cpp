@@ -32,6 +32,23 @@ TEST(SceneRoundTrip, EveryKey) {
   expect_round_trip(s, dir);
 }
 
+// Issue 21: a name with a newline was written raw, and the resolved scene did not load back
+// ("unescaped control characters").
+TEST(SceneRoundTrip, NamesWithControlCharacters) {
+  const auto dir = test::write_every_key_files();
+  std::string text = test::kEveryKey;
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+  };
+  replace(R"(name = "every key")", R"(name = "two\nlines\t\u0000\u007F \"q\" \\ \u00b5m")");
+  replace(R"(name = "first")", R"(name = "\u001b[1mbold\r")");
+  const Scene s = parse_scene(text, "every_key.toml", dir);
+  using namespace std::string_literals;  // the name holds a NUL
+  EXPECT_EQ(s.info.name, "two\nlines\t\0\x7F \"q\" \\ \u00b5m"s);
+  EXPECT_EQ(s.cells[0].name, "\x1b[1mbold\r");
+  expect_round_trip(s, dir);
+}
+
 TEST(SceneRoundTrip, InequalityIsDetected) {
   const auto dir = test::write_every_key_files();
   Scene a = parse_scene(test::kEveryKey, "every_key.toml", dir);

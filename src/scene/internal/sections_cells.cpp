@@ -267,9 +267,8 @@ TrajectorySpec read_trajectory(TableReader& cell, const BodySpec& body, bool mec
     t.error("waypoints", "required key is missing (e.g. [{ frame = 70, position = [...] }])");
   }
   tr.max_shift_per_step_um = positive_quantity(t, "max_shift_per_step", Dimension::length, 0.03);
-  // For meshes the default comes from the mesh (0 = not given; the geometry resolves it).
-  const double fallback = body.shape == BodyShape::mesh ? 0.0 : 0.3 * body.radii_um.minCoeff();
-  tr.core_radius_um = positive_quantity(t, "core_radius", Dimension::length, fallback);
+  tr.core_radius_um =
+      positive_quantity(t, "core_radius", Dimension::length, default_core_radius(body));
   // A core that reaches past every surface point takes in every node: nothing is left to
   // deform (the mechanics checks the same for mesh bodies once they are built).
   const double reach = body.radii_um.maxCoeff() + body.roughness_amplitude_um;
