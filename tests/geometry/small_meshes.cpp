@@ -49,4 +49,11 @@ TetMesh kuhn_block(int n, double h, const Vec3& origin) {
 
 TetMesh kuhn_cube(double s, const Vec3& origin) { return kuhn_block(1, s, origin); }
 
+Mat3X chain(std::initializer_list<Vec3> points) {
+  Mat3X m(3, static_cast<Eigen::Index>(points.size()));
+  Eigen::Index i = 0;
+  for (const Vec3& p : points) m.col(i++) = p;
+  return m;
+}
+
 }  // namespace filosim::test

@@ -12,12 +12,7 @@
 namespace filosim {
 namespace {
 
-Mat3X chain(std::initializer_list<Vec3> points) {
-  Mat3X m(3, static_cast<Eigen::Index>(points.size()));
-  Eigen::Index i = 0;
-  for (const Vec3& p : points) m.col(i++) = p;
-  return m;
-}
+using test::chain;
 
 TEST(Clearance, BlocksAtAKnownDistance) {
   const TetMesh a = test::kuhn_block(2, 0.5), b = test::kuhn_block(2, 0.5, Vec3(1.3, 0.2, -0.4));

@@ -6,16 +6,12 @@
 #include <random>
 
 #include "geometry/obstacle_distance.h"
+#include "small_meshes.h"
 
 namespace filosim {
 namespace {
 
-Mat3X chain(std::initializer_list<Vec3> nodes) {
-  Mat3X m(3, static_cast<Eigen::Index>(nodes.size()));
-  Eigen::Index i = 0;
-  for (const Vec3& p : nodes) m.col(i++) = p;
-  return m;
-}
+using test::chain;
 
 TEST(ObstacleDistance, ClosedFormsForEachSolid) {
   const auto plane = AnalyticObstacle::half_space(Vec3(0, 0, 1), Vec3(0, 0, 2));  // z > 1 free
