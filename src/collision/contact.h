@@ -42,7 +42,9 @@
 //   neighbour's row pushed it out, and the solver answered with cancelling impulses of 1e10 pN.
 //   So a face is a piece of the obstacle's surface wherever the primitive's core lies over or
 //   under it along its outward normal N: n = −N, gap = the core's lowest height above the
-//   face's plane within that overlap, minus the radius. Beside the face the closest-point
+//   face's plane within that overlap, minus the radius; not where that lowest point is less
+//   deep behind (or in front of) the plane of a face folding convexly away around it, since
+//   that side is then nearer and holds it with its own row. Beside the face the closest-point
 //   distance along its direction is the row instead, if smaller, only where the face's closest
 //   point is on a convex fold or a border of the surface and the core's closest point is outside
 //   the mesh there (in front of the face and beyond the neighbour across that rim): where a

@@ -67,6 +67,19 @@ bool outside_beside_rim(const MeshFace& face, const Vec3& outward, const Vec3& w
   return true;
 }
 
+// Whether the core's deepest point over the face, `depth` behind it, is less deep behind a
+// face folding convexly away around it, or in front of it: that side is then nearer, or the
+// point is outside there (the solid near a convex fold is the intersection of both sides), and
+// that side's own row holds it. Near a box's edge a point just inside the side lies deep under
+// the top too; the top's row read that depth and pushed it up through the top (0.5 µm into a
+// wall's side under its top edge, it threw the body 0.5 µm down).
+bool nearer_another_side(const MeshFace& face, const Vec3& point, double depth) {
+  if (!(depth > 0.0)) return false;
+  return std::any_of(face.folds.begin(), face.folds.end(), [&](const Vec4& plane) {
+    return plane.w() - plane.head<3>().dot(point) < depth;  // its depth behind that side
+  });
+}
+
 }  // namespace
 
 PairGeometry triangle_pair(const TriangleVertices& a, const TriangleVertices& b) {
@@ -116,7 +129,7 @@ std::optional<PairGeometry> core_mesh_face(std::span<const Vec3> core, double ra
   std::optional<PairGeometry> row;
   double row_gap = 0.0;
   const DirectionalDepth over = directional_depth(core, v, -outward);
-  if (over.found) {
+  if (over.found && !nearer_another_side(face, over.point_a, over.depth)) {
     row = PairGeometry{over.weights_a, over.weights_b, over.point_a, over.point_b, -outward};
     row_gap = -over.depth - radius_um;
   }

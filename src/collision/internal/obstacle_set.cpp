@@ -1,5 +1,6 @@
 #include "collision/internal/obstacle_set.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <span>
@@ -72,6 +73,35 @@ void describe_rims(std::span<ObstacleSet::Piece> faces) {
   for (ObstacleSet::Piece& p : faces) {
     for (int i = 0; i < 3; ++i) {
       p.face.sharp_vertex[static_cast<std::size_t>(i)] = sharp.count(key(p.face.vertices[i])) > 0;
+    }
+  }
+  // The convex folds around each face: faces sharing a vertex, each behind the other's plane.
+  std::map<Point, std::vector<std::size_t>> at_vertex;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    for (const Vec3& v : faces[f].face.vertices) at_vertex[key(v)].push_back(f);
+  }
+  const auto behind = [](const MeshFace& a, const MeshFace& b) {  // b's vertices vs a's plane
+    const Vec3 n = outward_normal(a.vertices);
+    double lowest = 0.0, size = 0.0;
+    for (const Vec3& v : b.vertices) {
+      lowest = std::min(lowest, n.dot(v - a.vertices[0]));
+      size = std::max(size, (v - a.vertices[0]).norm());
+    }
+    return lowest < -kFold * size;
+  };
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    MeshFace& face = faces[f].face;
+    for (const Vec3& v : face.vertices) {
+      for (const std::size_t g : at_vertex[key(v)]) {
+        const MeshFace& other = faces[g].face;
+        if (g == f || !behind(face, other) || !behind(other, face)) continue;
+        const Vec3 n = outward_normal(other.vertices);
+        const Vec4 plane(n.x(), n.y(), n.z(), n.dot(other.vertices[0]));
+        const bool known = std::any_of(face.folds.begin(), face.folds.end(), [&](const Vec4& q) {
+          return (q - plane).cwiseAbs().maxCoeff() < kFold * (1.0 + std::abs(plane.w()));
+        });
+        if (!known) face.folds.push_back(plane);
+      }
     }
   }
 }

@@ -2,6 +2,7 @@
 // The primitives the narrowphase works on, and the geometry of one pair's contact before it is
 // attached to components (contact.h states the conventions this produces).
 #include <array>
+#include <vector>
 
 #include "common/types.h"
 
@@ -27,6 +28,10 @@ struct MeshFace {
   /// Per vertex: some edge at it, of any face, is a convex fold of the surface or a border
   /// (false: the surface is flat or concave all around it).
   std::array<bool, 3> sharp_vertex{true, true, true};
+  /// The planes of the faces around this one (sharing a vertex) that fold away from it
+  /// convexly, each as (n, c) with n · x = c and n its outward normal: a point behind this face
+  /// but less deep behind one of them is nearer that side of the solid.
+  std::vector<Vec4> folds;
 };
 
 struct PairGeometry {
