@@ -108,6 +108,11 @@ TEST_P(RigidScene, RunsThroughTheCliWithTheSameOutputs) {
   for (const auto& [k, v] : r["mechanics"].items()) keys.insert(k);
   EXPECT_EQ(keys, kMechanicsKeys);
   EXPECT_TRUE(r.contains("rigid"));
+  // Bullet's substeps detect and resolve contacts together: no response stage of its own.
+  EXPECT_TRUE(r["stages"].contains("mechanics.dynamics"));
+  EXPECT_FALSE(r["stages"].contains("mechanics.response"));
+  // The resolved scene says which engine ran.
+  EXPECT_NE(read_text(out / "scene.resolved.toml").find("engine = \"rigid\""), std::string::npos);
   const auto steps = read_csv(out / "steps.csv");
   ASSERT_GE(steps.size(), 2u);
   EXPECT_EQ(steps[0].front(), "step");
