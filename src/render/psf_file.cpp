@@ -59,6 +59,13 @@ Volume resample_measured_psf(const Volume& measured, const Vec3& voxel_size_um,
   if (!(in_voxel.minCoeff() > 0.0)) {
     throw InputError(SourceLocation{"", 0, 0, "microscope.psf.voxel_size"}, "must be > 0");
   }
+  // A NaN or an infinity (a float stack can hold them) has no focus and no resampling.
+  const float* values = measured.data();
+  if (!std::all_of(values, values + measured.dims().prod(),
+                   [](float x) { return std::isfinite(x); })) {
+    throw InputError(SourceLocation{"", 0, 0, "microscope.psf.file"},
+                     "the measured PSF holds a value that is not finite (NaN or infinity)");
+  }
   const Vec3 focus = focus_of(measured);
   // Reach: the farther side of the stack from the focus.
   const Vec3 far_side = focus.cwiseMax((measured.dims() - Vec3i::Ones()).cast<double>() - focus)

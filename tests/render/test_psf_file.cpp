@@ -115,5 +115,17 @@ TEST(MeasuredPsf, RejectsAnEmptyOrDarkStack) {
                InputError);
 }
 
+// Found by tools/fuzz psf: a float stack holding a NaN gave a NaN focus and undefined behaviour
+// (NaN cast to int) in the interpolation; an infinity the same.
+TEST(MeasuredPsf, RejectsNonFiniteValues) {
+  for (const float bad : {std::nanf(""), INFINITY, -INFINITY}) {
+    Volume bead = gaussian_bead(Vec3i(9, 9, 9), Vec3::Constant(0.1), Vec3::Constant(0.4),
+                                Vec3::Constant(0.1), 0.0f);
+    bead(2, 3, 4) = bad;
+    EXPECT_THROW(resample_measured_psf(bead, Vec3::Constant(0.1), Vec3::Ones(), 1e-3), InputError)
+        << bad;
+  }
+}
+
 }  // namespace
 }  // namespace filosim
