@@ -4,7 +4,9 @@
 #include <btBulletWorldImporter.h>
 
 #include <fstream>
+#include <iterator>
 
+#include "collision/internal/bullet_file_check.h"
 #include "common/error.h"
 
 namespace filosim {
@@ -12,8 +14,10 @@ namespace filosim {
 BulletFile::BulletFile(const std::string& path, const std::string& key_path)
     : importer_(new btBulletWorldImporter(nullptr)) {
   const SourceLocation where{path, 0, 0, key_path};
-  if (!std::ifstream(path, std::ios::binary))
-    throw InputError(where, "cannot open the .bullet file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(where, "cannot open the .bullet file");
+  check_bullet_file_layout(
+      std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()), where);
   if (!importer_->loadFile(path.c_str())) {
     throw InputError(where, "not a .bullet file Bullet's world importer can read");
   }
