@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/units.h"
 #include "render/psf_support.h"
 
 namespace filosim {
@@ -24,6 +25,10 @@ double trilinear(const Volume& v, const Vec3& p) {
     sum += w * std::max(0.0f, v(q.x(), q.y(), q.z()));
   }
   return sum;
+}
+
+std::string format_vector(const Vec3& v) {
+  return format_double(v.x()) + " x " + format_double(v.y()) + " x " + format_double(v.z());
 }
 
 // Centroid, in voxel-centre coordinates, of the voxels at or above half the peak.
@@ -97,6 +102,14 @@ Volume resample_measured_psf(const Volume& measured, const Vec3& voxel_size_um,
         psf(i, j, k) = static_cast<float>(sum * inv_count);
       }
     }
+  }
+  // A stack voxel far finer than the grid's leaves every sub-sample outside the stack (or a
+  // nearly dark stack underflows): the scene's voxel sizes are wrong, not the program.
+  if (!(volume_max(psf) > 0.0)) {
+    throw InputError(SourceLocation{"", 0, 0, "microscope.psf.voxel_size"},
+                     "the measured PSF (voxel " + format_vector(in_voxel) +
+                         " um) resampled onto the phantom grid (voxel " +
+                         format_vector(voxel_size_um) + " um) is zero everywhere");
   }
   return crop_and_normalise_psf(psf, cutoff);
 }

@@ -127,5 +127,18 @@ TEST(MeasuredPsf, RejectsNonFiniteValues) {
   }
 }
 
+// Found by tools/fuzz psf: a stack voxel far finer than the grid's put every sub-sample outside
+// the stack, and the zero PSF stopped the run as an internal NumericalError.
+TEST(MeasuredPsf, AResamplingThatSeesNothingIsAnInputError) {
+  const Volume bead = gaussian_bead(Vec3i(9, 9, 9), Vec3::Constant(1e-6), Vec3::Constant(4e-6),
+                                    Vec3::Constant(1e-6), 0.0f);
+  try {
+    resample_measured_psf(bead, Vec3::Constant(0.1), Vec3::Ones(), 1e-3);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("zero everywhere"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace filosim
