@@ -157,6 +157,25 @@ TEST_P(MeshObstacle, ACapsuleThroughAFaceIsPushedOutByItsDepth) {
   EXPECT_NEAR(deepest, -0.2 - r, 1e-12);
 }
 
+// A segment just inside the box's +x side (0.005 µm), 0.2 µm under the top edge: it is nearest
+// the side, and only the side pushes it out, by its depth there; the top's plane, 0.2 µm above
+// it, gives no row (it pushed such points up through the top).
+TEST_P(MeshObstacle, APointJustInsideASideIsPushedOutThroughTheSide) {
+  const double r = 0.05;
+  Mat3X axis(3, 2);
+  axis.col(0) = Vec3(3 - 0.005, -0.3, -0.2);
+  axis.col(1) = Vec3(3 - 0.005, 0.4, -0.2);
+  ProximityLayer layer({kAlarm, {false, false, false, false, true}});
+  layer.add_chain(1, r, axis);
+  layer.add_obstacle(mesh_spec(GetParam()));
+  const auto& contacts = layer.detect();
+  ASSERT_FALSE(contacts.empty());
+  for (const Contact& c : contacts) {
+    EXPECT_LT((c.normal - Vec3(-1, 0, 0)).norm(), 1e-12) << c.gap_um;
+    EXPECT_NEAR(c.gap_um, -0.005 - r, 1e-12);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Files, MeshObstacle,
                          ::testing::Values(MeshCase{"obj", 1}, MeshCase{"obj", 9},
                                            MeshCase{"stl-ascii", 1}, MeshCase{"stl-binary", 9}),
