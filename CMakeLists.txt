@@ -58,7 +58,7 @@ if(FILOSIM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-# The modules, in dependency order (ARCHITECTURE.md, "Modules"): nothing reaches upward.
+# The modules, in dependency order (docs/architecture.md, "Modules"): nothing reaches upward.
 set(FILOSIM_MODULES common scene geometry mechanics collision sim rigid render io pipeline)
 foreach(module IN LISTS FILOSIM_MODULES)
   add_subdirectory(src/${module})

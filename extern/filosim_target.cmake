@@ -1,6 +1,6 @@
 # filosim_add_module(<name> SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 #
-# One library target per folder of src/ (ARCHITECTURE.md, "Modules"): filosim_<name>, aliased
+# One library target per folder of src/ (docs/architecture.md, "Modules"): filosim_<name>, aliased
 # filosim::<name>. Headers are included as "<name>/<file>.h" from src/ in the build tree and
 # from include/filosim/ once installed (where consumers may also write <filosim/<name>/...>);
 # the folder's headers are installed with the library.

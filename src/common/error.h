@@ -1,5 +1,5 @@
 #pragma once
-// The three kinds of failure (STYLE.md item 6): broken internal invariants are assertions; bad
+// The three kinds of failure: broken internal invariants are assertions; bad
 // user input throws InputError, which names file, line, column and key path; numerical trouble
 // throws NumericalError (or is returned as a status where the caller can report and go on).
 #include <stdexcept>

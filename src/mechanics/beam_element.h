@@ -1,5 +1,5 @@
 #pragma once
-// One corotational Timoshenko beam element as pure functions (STYLE.md item 1): energy, its
+// One corotational Timoshenko beam element as pure functions: energy, its
 // exact gradient, the consistent tangent, and the symmetric approximation the chain assembles.
 //
 // Energy E = ½ dᵀ K̄ d with d = (ū, θ̄_a, θ̄_b) the corotational deformation (beam_kinematics.h:

@@ -1,4 +1,4 @@
-// Closed forms on a cantilever clamped at node 0 (STYLE.md item 4): Timoshenko tip deflection
+// Closed forms on a cantilever clamped at node 0: Timoshenko tip deflection
 // of a stubby beam, the large-deflection elastica, and torsion. The small-deflection and
 // torsion cases are reached by stepping the chain's dynamics to rest with the root held by
 // exact constraint impulses (the constraint layer's path: free motion, compliance, impulse);

@@ -1,4 +1,4 @@
-// The invariant suite of the corotational beam element (STYLE.md item 3) and its derivatives
+// The invariant suite of the corotational beam element and its derivatives
 // against finite differences (item 2), at large rotations.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,7 @@
 // The corotational tetrahedron (mechanics/tet_element.h) against finite differences, closed
-// forms and the invariants of STYLE.md item 3, on random elements: moderately deformed, nearly
-// flattened, inverted, and slivers at rest.
+// forms and the invariants every element type is held to (zero force at rest and under any
+// rigid motion, ...), on random elements: moderately deformed, nearly flattened, inverted, and
+// slivers at rest.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>

@@ -1,5 +1,5 @@
 #pragma once
-// The one finite-difference harness (STYLE.md item 2): central differences, relative error with
+// The one finite-difference harness: central differences, relative error with
 // a floor of 1 (scale = max(|a|, |b|, 1)), returning an AssertionResult that names the worst
 // entry. Functions are evaluated at a perturbation `delta` of the caller's base point, so the
 // same harness checks vector-space DoFs (positions) and manifold DoFs (rotations perturbed by
