@@ -46,30 +46,34 @@ struct Command {
   po::positional_options_description positional;
 };
 
-Command run_command() {
-  Command c{po::options_description("filosim run SCENE -o OUT [options]"), {}};
-  c.options.add_options()("scene", po::value<std::string>()->required(), "the scene file (TOML)")(
-      "output,o", po::value<std::string>()->required(),
-      "output folder (created; an earlier filosim run in it is replaced)")(
-      "threads", po::value<int>(), "worker threads, 0 = all cores (default: solver.threads)")(
-      "engine", po::value<std::string>(),
-      "mechanics engine, fem or rigid (default: solver.engine)")(
-      "quiet,q", po::bool_switch(), "only warnings and errors; no progress bar")(
+// The commands that write an output folder (run, compare) share their options; run alone
+// picks the engine, as compare runs both.
+Command writing_command(const char* usage, const char* output_help, bool engine_option) {
+  Command c{po::options_description(usage), {}};
+  auto add = c.options.add_options();
+  add("scene", po::value<std::string>()->required(), "the scene file (TOML)")(
+      "output,o", po::value<std::string>()->required(), output_help)(
+      "threads", po::value<int>(), "worker threads, 0 = all cores (default: solver.threads)");
+  if (engine_option) {
+    add("engine", po::value<std::string>(),
+        "mechanics engine, fem or rigid (default: solver.engine)");
+  }
+  add("quiet,q", po::bool_switch(), "only warnings and errors; no progress bar")(
       "help,h", po::bool_switch(), "this help");
   c.positional.add("scene", 1);
   return c;
 }
 
+Command run_command() {
+  return writing_command("filosim run SCENE -o OUT [options]",
+                         "output folder (created; an earlier filosim run in it is replaced)", true);
+}
+
 Command compare_command() {
-  Command c{po::options_description("filosim compare SCENE -o OUT [options]"), {}};
-  c.options.add_options()("scene", po::value<std::string>()->required(), "the scene file (TOML)")(
-      "output,o", po::value<std::string>()->required(),
-      "output folder: OUT/fem and OUT/rigid hold the two runs, OUT/compare.md the comparison")(
-      "threads", po::value<int>(), "worker threads, 0 = all cores (default: solver.threads)")(
-      "quiet,q", po::bool_switch(), "only warnings and errors; no progress bar")(
-      "help,h", po::bool_switch(), "this help");
-  c.positional.add("scene", 1);
-  return c;
+  return writing_command(
+      "filosim compare SCENE -o OUT [options]",
+      "output folder: OUT/fem and OUT/rigid hold the two runs, OUT/compare.md the comparison",
+      false);
 }
 
 Command validate_command() {

@@ -1,25 +1,18 @@
 // The FEM engine (sim/simulation.h) behind the run's MechanicsEngine interface.
 #include "pipeline/internal/fem_engine.h"
 
+#include "pipeline/internal/forwarding_engine.h"
 #include "pipeline/internal/run_report.h"
 #include "sim/simulation.h"
 
 namespace filosim::pipeline_internal {
 namespace {
 
-class FemEngine final : public MechanicsEngine {
+class FemEngine final : public ForwardingEngine<Simulation> {
  public:
-  FemEngine(const Scene& scene, const Geometry& geometry)
-      : geometry_(geometry), sim_(scene, geometry) {}
+  using ForwardingEngine::ForwardingEngine;
 
-  const StepRecord& step() override { return sim_.step(); }
-  const MechanicsTotals& totals() const override { return sim_.totals(); }
-  Frame frame(int index) const override { return sim_.frame(index); }
-  std::vector<PairContacts> contact_pairs() const override { return sim_.contact_pairs(); }
-  const std::vector<Contact>& last_contacts() const override { return sim_.last_contacts(); }
-  const std::vector<Eigen::Index>& core_nodes(int c) const override { return sim_.core_nodes(c); }
   VecX von_mises_stress(int c) const override { return sim_.von_mises_stress(c); }
-  double seconds(const char* stage) const override { return sim_.seconds(stage); }
 
   void add_report(nlohmann::json& run, nlohmann::json& mesh) const override {
     const Relaxation relaxation = sim_.relaxation();
@@ -36,10 +29,6 @@ class FemEngine final : public MechanicsEngine {
     }
     run["relaxation"] = relaxation_report(relaxation);
   }
-
- private:
-  const Geometry& geometry_;
-  Simulation sim_;
 };
 
 }  // namespace

@@ -1,27 +1,20 @@
 // The rigid baseline (rigid/rigid_simulation.h) behind the run's MechanicsEngine interface.
 #include "pipeline/internal/rigid_engine.h"
 
+#include "pipeline/internal/forwarding_engine.h"
 #include "rigid/rigid_simulation.h"
 
 namespace filosim::pipeline_internal {
 namespace {
 
-class RigidEngine final : public MechanicsEngine {
+class RigidEngine final : public ForwardingEngine<rigid::RigidSimulation> {
  public:
-  RigidEngine(const Scene& scene, const Geometry& geometry)
-      : geometry_(geometry), sim_(scene, geometry) {}
+  using ForwardingEngine::ForwardingEngine;
 
-  const StepRecord& step() override { return sim_.step(); }
-  const MechanicsTotals& totals() const override { return sim_.totals(); }
-  Frame frame(int index) const override { return sim_.frame(index); }
-  std::vector<PairContacts> contact_pairs() const override { return sim_.contact_pairs(); }
-  const std::vector<Contact>& last_contacts() const override { return sim_.last_contacts(); }
-  const std::vector<Eigen::Index>& core_nodes(int c) const override { return sim_.core_nodes(c); }
   // A rigid body carries no strain.
   VecX von_mises_stress(int c) const override {
     return VecX::Zero(geometry_.cells[static_cast<std::size_t>(c)].mesh.tet_count());
   }
-  double seconds(const char* stage) const override { return sim_.seconds(stage); }
 
   void add_report(nlohmann::json& run, nlohmann::json& mesh) const override {
     const rigid::RigidReport& r = sim_.report();
@@ -43,10 +36,6 @@ class RigidEngine final : public MechanicsEngine {
                     {"solver_iterations", r.scaling.solver_iterations},
                     {"excluded_rest_pairs", r.excluded_pairs}};
   }
-
- private:
-  const Geometry& geometry_;
-  rigid::RigidSimulation sim_;
 };
 
 }  // namespace
