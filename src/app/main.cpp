@@ -3,6 +3,7 @@
 #include <boost/program_options.hpp>
 
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -111,41 +112,45 @@ filosim::RunOptions run_options(const po::variables_map& vm) {
   return options;
 }
 
-int run(const std::vector<std::string>& args) {
-  const Command c = run_command();
+// What run and compare do before their own work: parse, answer --help (then nothing is
+// returned), take the shared options, load the scene and say its warnings.
+struct Prepared {
+  po::variables_map vm;
+  filosim::RunOptions options;
+  filosim::Scene scene;
+};
+
+std::optional<Prepared> prepare(const Command& c, const std::vector<std::string>& args) {
   po::variables_map vm = parse(c, args);
   if (vm["help"].as<bool>()) {
     std::cout << c.options;
-    return kOk;
+    return std::nullopt;
   }
   po::notify(vm);
-  const filosim::RunOptions options = run_options(vm);
-  filosim::Scene scene = filosim::load_scene(vm["scene"].as<std::string>());
-  print_warnings(scene);
-  if (vm.count("engine")) {
-    const std::string& engine = vm["engine"].as<std::string>();
+  Prepared p{vm, run_options(vm), filosim::load_scene(vm["scene"].as<std::string>())};
+  print_warnings(p.scene);
+  return p;
+}
+
+int run(const std::vector<std::string>& args) {
+  std::optional<Prepared> p = prepare(run_command(), args);
+  if (!p) return kOk;
+  if (p->vm.count("engine")) {
+    const std::string& engine = p->vm["engine"].as<std::string>();
     if (engine != "fem" && engine != "rigid") {
       throw filosim::InputError({"", 0, 0, "--engine"},
                                 "expected \"fem\" or \"rigid\", found \"" + engine + "\"");
     }
-    scene.solver.engine = engine == "rigid" ? filosim::Engine::rigid : filosim::Engine::fem;
+    p->scene.solver.engine = engine == "rigid" ? filosim::Engine::rigid : filosim::Engine::fem;
   }
-  filosim::run_pipeline(scene, options);
+  filosim::run_pipeline(p->scene, p->options);
   return kOk;
 }
 
 int compare(const std::vector<std::string>& args) {
-  const Command c = compare_command();
-  po::variables_map vm = parse(c, args);
-  if (vm["help"].as<bool>()) {
-    std::cout << c.options;
-    return kOk;
-  }
-  po::notify(vm);
-  const filosim::RunOptions options = run_options(vm);
-  const filosim::Scene scene = filosim::load_scene(vm["scene"].as<std::string>());
-  print_warnings(scene);
-  filosim::compare_engines(scene, options);
+  const std::optional<Prepared> p = prepare(compare_command(), args);
+  if (!p) return kOk;
+  filosim::compare_engines(p->scene, p->options);
   return kOk;
 }
 
