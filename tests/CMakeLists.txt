@@ -2,10 +2,11 @@ include(GoogleTest)
 
 # Shared test helpers (finite differences, Eigen comparisons) and the paths tests need.
 add_library(filosim_test_support STATIC support/ctc_checker.cpp support/elastica.cpp
-                                          support/finite_difference.cpp)
+                                          support/finite_difference.cpp support/test_paths.cpp)
 target_include_directories(filosim_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(filosim_test_support PUBLIC filosim::common ext::gtest)
-target_compile_definitions(filosim_test_support PUBLIC
+# Private: only test_paths.cpp sees them (support/test_paths.h says why).
+target_compile_definitions(filosim_test_support PRIVATE
   FILOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FILOSIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
   FILOSIM_EXECUTABLE="$<TARGET_FILE:filosim>")

@@ -15,6 +15,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "support/test_paths.h"
+
 extern char** environ;
 
 namespace filosim::test {
@@ -41,7 +43,7 @@ FilosimProcess::FilosimProcess(const std::vector<std::string>& args,
                                const std::filesystem::path& log_folder, bool stderr_terminal)
     : out_(log_folder / "stdout.txt"), err_(log_folder / "stderr.txt") {
   std::filesystem::create_directories(log_folder);
-  std::vector<std::string> argv_text = {FILOSIM_EXECUTABLE};
+  std::vector<std::string> argv_text = {::filosim::test::executable()};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_text) argv.push_back(a.data());
@@ -67,7 +69,8 @@ FilosimProcess::FilosimProcess(const std::vector<std::string>& args,
   }
   const int rc = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error(std::string("cannot start ") + FILOSIM_EXECUTABLE);
+  if (rc != 0)
+    throw std::runtime_error(std::string("cannot start ") + ::filosim::test::executable());
 }
 
 FilosimProcess::~FilosimProcess() {

@@ -12,6 +12,7 @@
 #include "io/tiff.h"
 #include "pipeline/small_scene.h"
 #include "process.h"
+#include "support/test_paths.h"
 
 namespace filosim::test {
 namespace {
@@ -20,7 +21,8 @@ namespace fs = std::filesystem;
 
 TEST(GroundTruthRun, EveryFilopodiumOfTheOneCellExampleHasVoxelsInItsCellsMask) {
   const fs::path out = fresh_folder("ground-truth-one-cell") / "out";
-  const fs::path scene = fs::path(FILOSIM_SOURCE_DIR) / "scenes" / "examples" / "one_cell.toml";
+  const fs::path scene =
+      fs::path(::filosim::test::source_dir()) / "scenes" / "examples" / "one_cell.toml";
   const ProcessResult r = run_filosim({"run", scene.string(), "-o", out.string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const fs::path gt = out / "01_GT";

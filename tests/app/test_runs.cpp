@@ -13,6 +13,7 @@
 #include "pipeline/small_scene.h"
 #include "process.h"
 #include "scene/loader.h"
+#include "support/test_paths.h"
 
 namespace filosim::test {
 namespace {
@@ -221,7 +222,7 @@ TEST(CliRun, ProgressBarOnlyOnATerminal) {
 // Every example scene starts with a comment saying what it shows, and passes `validate`
 // (geometry included) without a warning.
 TEST(Examples, EachHasACommentHeaderAndValidatesCleanly) {
-  const fs::path folder = fs::path(FILOSIM_SOURCE_DIR) / "scenes" / "examples";
+  const fs::path folder = fs::path(::filosim::test::source_dir()) / "scenes" / "examples";
   int examples = 0;
   for (const auto& e : fs::directory_iterator(folder)) {
     if (e.path().extension() != ".toml") continue;
@@ -240,7 +241,7 @@ TEST(Examples, EachHasACommentHeaderAndValidatesCleanly) {
 
 // Each example runs to the end as a user would run it (they are small: seconds each).
 TEST(Examples, EachRunsToTheEnd) {
-  const fs::path folder = fs::path(FILOSIM_SOURCE_DIR) / "scenes" / "examples";
+  const fs::path folder = fs::path(::filosim::test::source_dir()) / "scenes" / "examples";
   const fs::path outs = fresh_folder("examples");
   for (const auto& e : fs::directory_iterator(folder)) {
     if (e.path().extension() != ".toml") continue;

@@ -11,6 +11,7 @@
 
 #include "common/error.h"
 #include "io/tiff.h"
+#include "support/test_paths.h"
 
 namespace filosim {
 namespace {
@@ -18,7 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(FILOSIM_BINARY_DIR) / "tests" / "io" / "scratch";
+  const fs::path dir = fs::path(::filosim::test::binary_dir()) / "tests" / "io" / "scratch";
   fs::create_directories(dir);
   return dir / name;
 }

@@ -6,6 +6,7 @@
 #include "run_outputs.h"
 #include "scene/loader.h"
 #include "support/ctc_checker.h"
+#include "support/test_paths.h"
 
 namespace filosim::test {
 namespace {
@@ -48,7 +49,8 @@ TEST(FrameNumbers, ThreeDigitsUpToAThousandFrames) {
 // the view ends at x = 10 µm), 1 µm into the view in frames 2 and 6.
 TEST(Tracks, ACellThatLeavesAndComesBackContinuesUnderANewLabelWithItsParent) {
   FinishedRun run;
-  run.scene_file = std::string(FILOSIM_SOURCE_DIR) + "/scenes/examples/leaving_cell.toml";
+  run.scene_file =
+      std::string(::filosim::test::source_dir()) + "/scenes/examples/leaving_cell.toml";
   run.out = fresh_folder("leaving-cell") / "out";
   run.scene = load_scene(run.scene_file);
   RunOptions options;

@@ -3,11 +3,13 @@
 
 #include "pipeline/stage_plan.h"
 #include "scene/loader.h"
+#include "support/test_paths.h"
 
 namespace filosim {
 namespace {
 
-const std::string kScene = std::string(FILOSIM_SOURCE_DIR) + "/scenes/paper/two_cells.toml";
+const std::string kScene =
+    std::string(::filosim::test::source_dir()) + "/scenes/paper/two_cells.toml";
 
 std::vector<std::string> plan_with(const std::function<void(Scene&)>& edit) {
   Scene s = load_scene(kScene);

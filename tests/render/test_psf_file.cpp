@@ -9,6 +9,7 @@
 #include "io/tiff.h"
 #include "render/psf.h"
 #include "render/psf_file.h"
+#include "support/test_paths.h"
 
 namespace filosim {
 namespace {
@@ -90,7 +91,8 @@ TEST(MeasuredPsf, SameGridAddsTheKnownVoxelAverage) {
 }
 
 TEST(MeasuredPsf, FromATiffFile) {
-  const auto path = std::filesystem::path(FILOSIM_BINARY_DIR) / "tests" / "render" / "bead.tif";
+  const auto path =
+      std::filesystem::path(::filosim::test::binary_dir()) / "tests" / "render" / "bead.tif";
   const Vec3 voxel(0.03, 0.03, 0.08);
   const Volume bead =
       gaussian_bead(Vec3i(41, 41, 31), voxel, Vec3(20, 20, 15), Vec3(0.1, 0.1, 0.3), 0);

@@ -9,12 +9,14 @@
 #include "rigid/body_inertia.h"
 #include "rigid/body_shape.h"
 #include "scene/loader.h"
+#include "support/test_paths.h"
 
 namespace filosim::rigid {
 namespace {
 
 Geometry scene_geometry(const std::string& scene) {
-  return build_geometry(load_scene(std::string(FILOSIM_SOURCE_DIR) + "/scenes/" + scene));
+  return build_geometry(
+      load_scene(std::string(::filosim::test::source_dir()) + "/scenes/" + scene));
 }
 
 Eigen::Isometry3d body_frame(const CellGeometry& cell) {

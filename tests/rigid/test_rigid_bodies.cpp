@@ -6,6 +6,7 @@
 #include "geometry/build_geometry.h"
 #include "rigid/rigid_simulation.h"
 #include "scene/loader.h"
+#include "support/test_paths.h"
 
 namespace filosim::rigid {
 namespace {
@@ -23,8 +24,8 @@ double largest_distance_change(const Mat3X& rest, const Mat3X& now) {
 }
 
 TEST(RigidBodies, NeverDeformWhileDrivenIntoEachOther) {
-  Scene scene =
-      load_scene(std::string(FILOSIM_SOURCE_DIR) + "/scenes/examples/two_cells_touching.toml");
+  Scene scene = load_scene(std::string(::filosim::test::source_dir()) +
+                           "/scenes/examples/two_cells_touching.toml");
   scene.solver.engine = Engine::rigid;
   const Geometry geometry = build_geometry(scene);
   RigidSimulation sim(scene, geometry);

@@ -15,18 +15,19 @@
 
 #include "scene_cut.h"
 #include "support/run_outputs.h"
+#include "support/test_paths.h"
 
 namespace filosim::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kSource = FILOSIM_SOURCE_DIR;
-const fs::path kWork = fs::path(FILOSIM_BINARY_DIR) / "tests" / "rigid";
+const fs::path kSource = ::filosim::test::source_dir();
+const fs::path kWork = fs::path(::filosim::test::binary_dir()) / "tests" / "rigid";
 
 int run(const std::string& args) {
   const std::string command =
-      std::string("\"") + FILOSIM_EXECUTABLE + "\" " + args + " --quiet --threads 1";
+      std::string("\"") + ::filosim::test::executable() + "\" " + args + " --quiet --threads 1";
   return std::system(command.c_str());
 }
 

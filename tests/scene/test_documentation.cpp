@@ -8,6 +8,7 @@
 
 #include "every_key.h"
 #include "scene/loader.h"
+#include "support/test_paths.h"
 
 namespace filosim {
 namespace {
@@ -25,7 +26,7 @@ std::string section_prefix(const std::string& heading) {
 }
 
 std::set<std::string> documented_keys() {
-  std::ifstream in(std::string(FILOSIM_SOURCE_DIR) + "/docs/scene-format.md");
+  std::ifstream in(std::string(::filosim::test::source_dir()) + "/docs/scene-format.md");
   EXPECT_TRUE(in) << "docs/scene-format.md is missing";
   std::set<std::string> keys;
   std::string prefix = "?", line;

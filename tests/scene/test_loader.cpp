@@ -4,11 +4,12 @@
 #include <numbers>
 
 #include "scene/loader.h"
+#include "support/test_paths.h"
 
 namespace filosim {
 namespace {
 
-const std::string kScenes = std::string(FILOSIM_SOURCE_DIR) + "/scenes";
+const std::string kScenes = std::string(::filosim::test::source_dir()) + "/scenes";
 
 TEST(SceneLoader, ReadsThePaperSceneInInternalUnits) {
   const Scene s = load_scene(kScenes + "/paper/two_cells.toml");

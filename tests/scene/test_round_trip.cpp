@@ -4,6 +4,7 @@
 #include "every_key.h"
 #include "scene/loader.h"
 #include "scene/writer.h"
+#include "support/test_paths.h"
 
 namespace filosim {
 namespace {
@@ -18,7 +19,8 @@ void expect_round_trip(const Scene& original, const std::filesystem::path& base)
 
 TEST(SceneRoundTrip, PaperScenes) {
   for (const char* name : {"two_cells", "three_cells"}) {
-    const Scene s = load_scene(std::string(FILOSIM_SOURCE_DIR) + "/scenes/paper/" + name + ".toml");
+    const Scene s =
+        load_scene(std::string(::filosim::test::source_dir()) + "/scenes/paper/" + name + ".toml");
     expect_round_trip(s, ".");
   }
 }

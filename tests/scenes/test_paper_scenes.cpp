@@ -15,6 +15,7 @@
 #include "scene_cut.h"
 #include "support/ctc_checker.h"
 #include "support/run_outputs.h"
+#include "support/test_paths.h"
 
 namespace filosim::test {
 namespace {
@@ -41,13 +42,13 @@ class PaperSceneCut : public ::testing::TestWithParam<PaperCut> {};
 
 TEST_P(PaperSceneCut, RunsWithEveryContactKindNoPenetrationAndConsistentTracks) {
   const PaperCut& c = GetParam();
-  const fs::path work = fs::path(FILOSIM_BINARY_DIR) / "tests" / "scenes" / c.scene;
+  const fs::path work = fs::path(::filosim::test::binary_dir()) / "tests" / "scenes" / c.scene;
   const fs::path out = work / "out";
-  const fs::path cut = write_scene_cut(
-      fs::path(FILOSIM_SOURCE_DIR) / "scenes" / "paper" / (std::string(c.scene) + ".toml"), work,
-      c.cut);
-  const std::string command = std::string("\"") + FILOSIM_EXECUTABLE + "\" run \"" + cut.string() +
-                              "\" -o \"" + out.string() + "\" --quiet";
+  const fs::path cut = write_scene_cut(fs::path(::filosim::test::source_dir()) / "scenes" /
+                                           "paper" / (std::string(c.scene) + ".toml"),
+                                       work, c.cut);
+  const std::string command = std::string("\"") + ::filosim::test::executable() + "\" run \"" +
+                              cut.string() + "\" -o \"" + out.string() + "\" --quiet";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
 
   const auto contacts = read_contacts_csv(out / "contacts.csv");

@@ -2,11 +2,12 @@
 
 #include "geometry/build_geometry.h"
 #include "scene/loader.h"
+#include "support/test_paths.h"
 
 namespace filosim::test {
 
 Scene validation_scene(const std::string& file) {
-  return load_scene(std::string(FILOSIM_SOURCE_DIR) + "/scenes/validation/" + file);
+  return load_scene(std::string(::filosim::test::source_dir()) + "/scenes/validation/" + file);
 }
 
 SceneRun::SceneRun(Scene scene) : scene_(std::move(scene)) {

@@ -20,6 +20,7 @@
 #include "pipeline/small_scene.h"
 #include "scene/loader.h"
 #include "support/run_outputs.h"
+#include "support/test_paths.h"
 
 namespace filosim::test {
 namespace {
@@ -27,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path hard_scene(const std::string& name) {
-  return fs::path(FILOSIM_SOURCE_DIR) / "scenes" / "hard" / (name + ".toml");
+  return fs::path(::filosim::test::source_dir()) / "scenes" / "hard" / (name + ".toml");
 }
 
 // The largest value of steps.csv's column `name` (−∞ if any value is not finite).
