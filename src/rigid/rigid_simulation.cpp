@@ -130,18 +130,7 @@ RigidSimulation::Impl::Impl(const Scene& s, const Geometry& g)
   exclude_touching_at_rest();
   report.excluded_pairs = filter->excluded_pairs();
 
-  const RandomStream tip_stream = RandomStream(s.info.seed).child("tip_force");
-  for (const FilopodiumGeometry& fil : g.filopodia) {
-    // The same schedules and streams as the FEM engine (sim/simulation.cpp).
-    if (s.effects.tip_forces && fil.tip_force.present) {
-      tip_forces.emplace_back(
-          fil, s.info.frames,
-          tip_stream.child("cell", static_cast<std::uint64_t>(fil.cell))
-              .child("filopodium", static_cast<std::uint64_t>(fil.index_in_cell)));
-    } else {
-      tip_forces.emplace_back(fil, 1, tip_stream);  // amplitude 0: no force
-    }
-  }
+  tip_forces = tip_force_schedules(s, g);  // the FEM engine's own schedules
   current_tip_forces.assign(g.filopodia.size(), Vec3::Zero());
 }
 
@@ -296,8 +285,7 @@ const StepRecord& RigidSimulation::step() {
   const int spf = s.scene.info.steps_per_frame;
   const int frame_start = static_cast<int>((s.step - 1) / spf);
   for (std::size_t f = 0; f < s.chains.size(); ++f) {
-    const bool on = s.scene.effects.tip_forces && s.geometry.filopodia[f].tip_force.present;
-    s.current_tip_forces[f] = on ? s.tip_forces[f].force_during_frame(frame_start) : Vec3::Zero();
+    s.current_tip_forces[f] = s.tip_forces[f].force_during_frame(frame_start);
   }
   s.record = StepRecord{};
   s.record.step = s.step;
@@ -376,9 +364,7 @@ Frame RigidSimulation::frame(int index) const {
   for (std::size_t i = 0; i < s.chains.size(); ++i) {
     f.filopodium_positions.push_back(s.chains[i]->node_positions());
     f.filopodium_rotations.push_back(s.chains[i]->node_rotations());
-    const bool on = s.scene.effects.tip_forces && s.geometry.filopodia[i].tip_force.present;
-    f.tip_forces_pn.push_back(on ? s.tip_forces[i].force_during_frame(std::max(0, index - 1))
-                                 : Vec3::Zero());
+    f.tip_forces_pn.push_back(s.tip_forces[i].force_reported_at(index));
   }
   return f;
 }

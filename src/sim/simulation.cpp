@@ -45,7 +45,7 @@ struct Simulation::Impl {
   const Geometry& geometry;
   MechanicalModel model;
   std::vector<Trajectory> trajectories;
-  std::vector<TipForceSchedule> tip_forces;   // empty without effects.tip_forces
+  std::vector<TipForceSchedule> tip_forces;   // one per filopodium (tip_force_schedules)
   std::unique_ptr<ProximityLayer> proximity;  // null without effects.collisions
   std::vector<RootAttachment> roots;
   ImpulseMemory memory;
@@ -67,20 +67,12 @@ Simulation::Impl::Impl(const Scene& s, const Geometry& g)
   for (std::size_t c = 0; c < g.cells.size(); ++c) {
     trajectories.emplace_back(g.cells[c].rest_centroid_um, s.cells[c].trajectory.waypoints);
   }
-  const RandomStream tip_stream = RandomStream(s.info.seed).child("tip_force");
   for (std::size_t f = 0; f < g.filopodia.size(); ++f) {
     const FilopodiumGeometry& fil = g.filopodia[f];
     roots.emplace_back(g.cells[static_cast<std::size_t>(fil.cell - 1)], fil, fil.cell - 1,
                        model.chain_component(static_cast<int>(f)));
-    if (s.effects.tip_forces && fil.tip_force.present) {
-      tip_forces.emplace_back(
-          fil, s.info.frames,
-          tip_stream.child("cell", static_cast<std::uint64_t>(fil.cell))
-              .child("filopodium", static_cast<std::uint64_t>(fil.index_in_cell)));
-    } else {
-      tip_forces.emplace_back(fil, 1, tip_stream);  // amplitude 0: no force
-    }
   }
+  tip_forces = tip_force_schedules(s, g);
   pgs.tolerance = s.solver.tolerance;
   pgs.contact_distance_um = s.solver.contact_distance_um;
   pgs.max_iterations = s.solver.max_iterations;
@@ -94,11 +86,8 @@ void Simulation::Impl::drive() {
   }
   const int frame_start = static_cast<int>((step - 1) / spf);
   for (int f = 0; f < model.chain_count(); ++f) {
-    const bool on = scene.effects.tip_forces &&
-                    geometry.filopodia[static_cast<std::size_t>(f)].tip_force.present;
     model.chain(f).set_tip_force(
-        on ? tip_forces[static_cast<std::size_t>(f)].force_during_frame(frame_start)
-           : Vec3::Zero());
+        tip_forces[static_cast<std::size_t>(f)].force_during_frame(frame_start));
   }
 }
 
@@ -338,11 +327,7 @@ Frame Simulation::frame(int index) const {
   for (int i = 0; i < s.model.chain_count(); ++i) {
     f.filopodium_positions.push_back(s.model.chain(i).positions());
     f.filopodium_rotations.push_back(s.model.chain(i).rotations());
-    const bool on = s.scene.effects.tip_forces &&
-                    s.geometry.filopodia[static_cast<std::size_t>(i)].tip_force.present;
-    f.tip_forces_pn.push_back(
-        on ? s.tip_forces[static_cast<std::size_t>(i)].force_during_frame(std::max(0, index - 1))
-           : Vec3::Zero());
+    f.tip_forces_pn.push_back(s.tip_forces[static_cast<std::size_t>(i)].force_reported_at(index));
   }
   return f;
 }

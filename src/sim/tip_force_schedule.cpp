@@ -40,6 +40,28 @@ TipForceSchedule::TipForceSchedule(const FilopodiumGeometry& f, int frames, Rand
   } while (frame < frames);
 }
 
+TipForceSchedule TipForceSchedule::none() {
+  TipForceSchedule s;
+  s.change_frames_ = {0};
+  s.forces_ = {Vec3::Zero()};
+  return s;
+}
+
+std::vector<TipForceSchedule> tip_force_schedules(const Scene& scene, const Geometry& geometry) {
+  const RandomStream stream = RandomStream(scene.info.seed).child("tip_force");
+  std::vector<TipForceSchedule> out;
+  for (const FilopodiumGeometry& f : geometry.filopodia) {
+    if (scene.effects.tip_forces && f.tip_force.present) {
+      out.emplace_back(f, scene.info.frames,
+                       stream.child("cell", static_cast<std::uint64_t>(f.cell))
+                           .child("filopodium", static_cast<std::uint64_t>(f.index_in_cell)));
+    } else {
+      out.push_back(TipForceSchedule::none());
+    }
+  }
+  return out;
+}
+
 Vec3 TipForceSchedule::force_during_frame(int frame) const {
   const auto upper = std::upper_bound(change_frames_.begin(), change_frames_.end(), frame);
   return forces_[static_cast<std::size_t>(upper - change_frames_.begin()) - 1];
