@@ -1,5 +1,6 @@
 filosim_add_module(io
   SOURCES
+    append_file.cpp
     atomic_file.cpp
     ctc_tracks.cpp
     png.cpp

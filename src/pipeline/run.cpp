@@ -107,6 +107,7 @@ void Run::advance_to(int index) {
     progress_->update(index - 1, "step " + std::to_string(r.step) + "/" + std::to_string(steps));
   }
   log_->frame_contacts(index, sim_->contact_pairs());
+  log_->flush();
   if (plans(plan_, "output.contacts")) {
     ScopedStage stage(clock_, "output.contacts");
     AtomicFile file(options_.output_folder / "meshes" /
@@ -167,8 +168,8 @@ void Run::execute() {
   write_report(true, done, std::nullopt);
 }
 
-// The files that cover the whole run (steps.csv, contacts.csv, man_track.txt, filopodia.json,
-// tracks.csv, cells.pvd); each sink's finish may be called again.
+// The files that cover the whole run (steps.csv and contacts.csv, which grow frame by frame,
+// man_track.txt, filopodia.json, tracks.csv, cells.pvd); each sink's finish may be called again.
 void Run::close_files() {
   if (log_) log_->finish();
   if (labels_) labels_->finish();

@@ -1,22 +1,28 @@
 #include "pipeline/internal/mechanics_log.h"
 
-#include <stdexcept>
-
 namespace filosim::pipeline_internal {
+namespace {
+
+// Appends what `rows` holds to `file` and empties it.
+void drain(std::ostringstream& rows, AppendFile& file) {
+  file.append(rows.view());
+  rows.str({});
+}
+
+}  // namespace
 
 MechanicsLog::MechanicsLog(const RunContext& c, bool contacts) {
-  steps_file_ = std::make_unique<AtomicFile>(c.out / "steps.csv");
-  steps_.open(steps_file_->temp_path());
+  steps_file_ = std::make_unique<AppendFile>(c.out / "steps.csv");
   steps_.precision(9);
   steps_ << "step,frame,time_s,contacts,equality_rows,pgs_iterations,pgs_residual,"
             "max_penetration_um,max_attachment_error_um,total_normal_force_pN,kinetic_energy,"
             "elastic_energy,ms_dynamics,ms_detection,ms_response\n";
   if (contacts) {
-    contacts_file_ = std::make_unique<AtomicFile>(c.out / "contacts.csv");
-    contacts_.open(contacts_file_->temp_path());
+    contacts_file_ = std::make_unique<AppendFile>(c.out / "contacts.csv");
     contacts_.precision(9);
     contacts_ << "frame,class,a,b,rows,total_force_pN,min_gap_um\n";
   }
+  flush();
 }
 
 void MechanicsLog::step(const StepRecord& r) {
@@ -35,16 +41,16 @@ void MechanicsLog::frame_contacts(int frame, const std::vector<PairContacts>& pa
   }
 }
 
+void MechanicsLog::flush() {
+  drain(steps_, *steps_file_);
+  if (contacts_file_) drain(contacts_, *contacts_file_);
+}
+
 void MechanicsLog::finish() {
-  if (!steps_.is_open()) return;  // already finished (a failed run closes what it can)
-  steps_.close();
-  if (!steps_) throw std::runtime_error("error while writing steps.csv");
-  steps_file_->commit();
-  if (contacts_file_) {
-    contacts_.close();
-    if (!contacts_) throw std::runtime_error("error while writing contacts.csv");
-    contacts_file_->commit();
-  }
+  if (!steps_file_->is_open()) return;  // already finished (a failed run closes what it can)
+  flush();
+  steps_file_->close();
+  if (contacts_file_) contacts_file_->close();
 }
 
 }  // namespace filosim::pipeline_internal

@@ -1,11 +1,13 @@
 #pragma once
 // steps.csv (one row per mechanical step) and contacts.csv (per frame, the pairs of components
-// in contact), docs/outputs.md. Rows are streamed to temporary files and renamed at the end.
-#include <fstream>
+// in contact), docs/outputs.md. Both grow as the run goes: each frame's rows are added in one
+// block once the frame's steps are done, so the files can be read during a run and end with a
+// complete frame after a kill.
 #include <memory>
+#include <sstream>
 #include <vector>
 
-#include "io/atomic_file.h"
+#include "io/append_file.h"
 #include "pipeline/internal/run_context.h"
 #include "sim/step_record.h"
 
@@ -13,15 +15,18 @@ namespace filosim::pipeline_internal {
 
 class MechanicsLog {
  public:
+  /// Creates steps.csv (and contacts.csv when `contacts`) with their header lines.
   MechanicsLog(const RunContext& context, bool contacts);
   void step(const StepRecord& r);
   void frame_contacts(int frame, const std::vector<PairContacts>& pairs);
-  /// Closes and renames both files (once; later calls do nothing).
+  /// Appends the rows recorded since the last flush to the files.
+  void flush();
+  /// Flushes and closes both files (once; later calls do nothing).
   void finish();
 
  private:
-  std::unique_ptr<AtomicFile> steps_file_, contacts_file_;
-  std::ofstream steps_, contacts_;
+  std::unique_ptr<AppendFile> steps_file_, contacts_file_;
+  std::ostringstream steps_, contacts_;
 };
 
 }  // namespace filosim::pipeline_internal

@@ -1,0 +1,85 @@
+// Runs that stop early, as a user stops them (kill -9, Ctrl-C, SIGTERM), and what the output
+// folder holds then (docs/outputs.md).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "pipeline/small_scene.h"
+#include "process.h"
+
+namespace filosim::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kStepsPerFrame = 4;
+
+// A scene far too long to finish during a test: it is stopped once it has written a few frames.
+fs::path long_scene(const fs::path& dir) {
+  SmallScene s;
+  s.cells = 2;
+  s.collisions = "[\"body-body\"]";
+  s.frames = 200;
+  s.steps_per_frame = kStepsPerFrame;
+  return write_text(dir, "long.toml", s.toml());
+}
+
+// Waits until `file` exists while `p` runs; false if the run ended first or it took too long.
+bool wait_for(FilosimProcess& p, const fs::path& file) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!fs::exists(file) && p.running() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return fs::exists(file) && p.running();
+}
+
+std::vector<std::string> lines_of(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  const std::string text = s.str();
+  EXPECT_TRUE(text.empty() || text.back() == '\n') << p << " ends inside a line";
+  std::vector<std::string> lines;
+  std::istringstream split(text);
+  for (std::string line; std::getline(split, line);) lines.push_back(line);
+  return lines;
+}
+
+// Every line of a CSV file is whole: as many fields as its header.
+void expect_whole_rows(const fs::path& p, const std::vector<std::string>& lines) {
+  ASSERT_FALSE(lines.empty()) << p << " has no header";
+  const auto fields = [](const std::string& l) { return std::count(l.begin(), l.end(), ','); };
+  for (const std::string& line : lines)
+    EXPECT_EQ(fields(line), fields(lines[0])) << p << ": " << line;
+}
+
+// steps.csv and contacts.csv grow frame by frame: the first frames' rows can be read while the
+// run goes on, and after a kill -9 both files end with a complete frame.
+TEST(InterruptedRun, StepsAndContactsAreWrittenAsTheRunGoes) {
+  const fs::path dir = fresh_folder("interrupted-logs");
+  const fs::path out = dir / "out";
+  FilosimProcess p({"run", long_scene(dir).string(), "-o", out.string()}, dir / "logs");
+  ASSERT_TRUE(wait_for(p, out / "01" / "t002.tif")) << "the run ended before frame 2";
+  // Frames 1 and 2 are done: their steps are in the file although the run goes on.
+  const std::vector<std::string> during = lines_of(out / "steps.csv");
+  EXPECT_TRUE(p.running());
+  EXPECT_GE(during.size(), 1u + 2 * kStepsPerFrame);
+  expect_whole_rows(out / "steps.csv", during);
+  EXPECT_EQ(lines_of(out / "contacts.csv").at(0), "frame,class,a,b,rows,total_force_pN,min_gap_um");
+
+  p.signal(SIGKILL);
+  EXPECT_EQ(p.wait().exit_code, 128 + SIGKILL);
+  const std::vector<std::string> after = lines_of(out / "steps.csv");
+  expect_whole_rows(out / "steps.csv", after);
+  EXPECT_GE(after.size(), during.size());
+  EXPECT_EQ((after.size() - 1) % kStepsPerFrame, 0u) << "steps.csv ends inside a frame";
+  expect_whole_rows(out / "contacts.csv", lines_of(out / "contacts.csv"));
+}
+
+}  // namespace
+}  // namespace filosim::test
