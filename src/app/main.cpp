@@ -26,9 +26,10 @@ const char* kUsage =
     R"(filosim: synthetic 3D time-lapse microscopy of interacting motile cells with filopodia
 
 usage:
-  filosim run SCENE -o OUT [--threads N] [--engine fem|rigid] [--quiet]
+  filosim run SCENE -o OUT [--threads N] [--engine fem|rigid] [--force] [--quiet]
                                                      simulate SCENE, write the outputs into OUT
-  filosim compare SCENE -o OUT [--threads N]         run SCENE with both engines, compare them
+  filosim compare SCENE -o OUT [--threads N] [--force]
+                                                     run SCENE with both engines, compare them
   filosim validate SCENE                             check SCENE, print it resolved (internal units)
   filosim help [COMMAND]                             this text, or a command's options
   filosim --version
@@ -59,7 +60,10 @@ Command writing_command(const char* usage, const char* output_help, bool engine_
     add("engine", po::value<std::string>(),
         "mechanics engine, fem or rigid (default: solver.engine)");
   }
-  add("quiet,q", po::bool_switch(), "only warnings and errors; no progress bar")(
+  add("force", po::bool_switch(),
+      "replace OUT also when it holds a filosim output that did not finish (a killed run); "
+      "never a folder filosim did not write")("quiet,q", po::bool_switch(),
+                                              "only warnings and errors; no progress bar")(
       "help,h", po::bool_switch(), "this help");
   c.positional.add("scene", 1);
   return c;
@@ -97,7 +101,7 @@ void print_warnings(const filosim::Scene& scene) {
   }
 }
 
-// The options run and compare share: output folder, threads, quiet.
+// The options run and compare share: output folder, threads, force, quiet.
 filosim::RunOptions run_options(const po::variables_map& vm) {
   if (vm["quiet"].as<bool>()) filosim::set_log_level(filosim::LogLevel::warning);
   filosim::RunOptions options;
@@ -109,6 +113,7 @@ filosim::RunOptions run_options(const po::variables_map& vm) {
     options.threads = vm["threads"].as<int>();
   }
   options.progress = !vm["quiet"].as<bool>() && filosim::Progress::stderr_is_terminal();
+  options.force = vm["force"].as<bool>();
   return options;
 }
 

@@ -4,7 +4,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "common/error.h"
 #include "common/log.h"
 #include "io/atomic_file.h"
 #include "io/preview.h"
@@ -23,17 +22,6 @@ namespace fs = std::filesystem;
 using namespace pipeline_internal;
 
 constexpr std::array<std::uint8_t, 3> kFemColour{31, 119, 180}, kRigidColour{255, 127, 14};
-
-// OUT may be missing, empty, or an earlier comparison (it has compare.json); never a folder
-// with other things in it, so that a mistyped -o deletes nothing.
-void check_compare_folder(const fs::path& out) {
-  if (!fs::exists(out)) return;
-  if (!fs::is_directory(out)) throw InputError({"", 0, 0, "-o"}, out.string() + " is not a folder");
-  if (fs::is_empty(out) || fs::exists(out / "compare.json")) return;
-  throw InputError({"", 0, 0, "-o"}, out.string() +
-                                         " holds files but no earlier comparison (compare.json): "
-                                         "choose an empty or new folder");
-}
 
 nlohmann::json read_json(const fs::path& file) {
   std::ifstream in(file);
@@ -70,9 +58,12 @@ void write_preview(const fs::path& file, const VolumeU16& fem, const VolumeU16& 
 
 void compare_engines(const Scene& scene, const RunOptions& options) {
   const fs::path out = options.output_folder;
-  check_compare_folder(out);
-  for (const char* engine : {"fem", "rigid"}) check_output_folder(out / engine);
-  fs::create_directories(out);
+  // OUT may be missing, empty, or an earlier comparison (it has compare.json), or with --force
+  // one that was stopped; never a folder with other things in it, so that a mistyped -o
+  // deletes nothing.
+  check_output_folder(out, options.force, "compare.json");
+  for (const char* engine : {"fem", "rigid"}) check_output_folder(out / engine, options.force);
+  mark_output_folder(out);
 
   // Both runs write cell masks when the scene has a voxel grid: the Jaccard index needs them.
   Scene base = scene;

@@ -1,6 +1,11 @@
 #include "pipeline/output_folder.h"
 
+#include <string>
+#include <vector>
+
 #include "common/error.h"
+#include "common/version.h"
+#include "io/atomic_file.h"
 
 namespace filosim {
 namespace {
@@ -13,7 +18,7 @@ namespace fs = std::filesystem;
 
 }  // namespace
 
-void check_output_folder(const fs::path& out) {
+void check_output_folder(const fs::path& out, bool force, const char* report) {
   if (out.empty()) refuse(out, "the output folder's name is empty");
   if (!fs::exists(out)) {
     // create_directories would fail on a path through a file: say so now, as bad input.
@@ -25,22 +30,35 @@ void check_output_folder(const fs::path& out) {
     return;
   }
   if (!fs::is_directory(out)) refuse(out, "the output path exists and is not a folder");
-  if (fs::is_empty(out)) return;
-  if (!fs::exists(out / "run.json")) {
-    refuse(out,
-           "the output folder is not empty and holds no earlier filosim run (no run.json): "
-           "choose another folder or empty it");
+  if (fs::is_empty(out) || fs::exists(out / report)) return;
+  const bool filosims = fs::exists(out / kOutputFolderMarker);
+  if (filosims && force) return;
+  if (filosims) {
+    refuse(out, std::string("the output folder holds a filosim output that did not finish (no ") +
+                    report + "; the run was killed?): --force replaces it");
   }
+  refuse(out, std::string("the output folder is not empty and was not written by filosim (no ") +
+                  kOutputFolderMarker + ", no " + report + "): choose another folder or empty it" +
+                  (force ? " (--force replaces only a folder that filosim wrote)" : ""));
 }
 
-void prepare_output_folder(const fs::path& out) {
-  check_output_folder(out);
-  if (!fs::exists(out)) {
-    fs::create_directories(out);
-    return;
+void mark_output_folder(const fs::path& out) {
+  fs::create_directories(out);
+  write_file_atomically(out / kOutputFolderMarker, [](std::ostream& o) {
+    o << "filosim " << version() << " output folder (docs/outputs.md)\n";
+  });
+}
+
+void prepare_output_folder(const fs::path& out, bool force, const char* report) {
+  check_output_folder(out, force, report);
+  // The marker goes in before the earlier outputs are removed: at no moment is the folder
+  // without a sign that filosim wrote it.
+  mark_output_folder(out);
+  std::vector<fs::path> earlier;
+  for (const auto& entry : fs::directory_iterator(out)) {
+    if (entry.path().filename() != kOutputFolderMarker) earlier.push_back(entry.path());
   }
-  // Empty, or an earlier run: everything in it was written by filosim.
-  for (const auto& entry : fs::directory_iterator(out)) fs::remove_all(entry.path());
+  for (const fs::path& p : earlier) fs::remove_all(p);
 }
 
 }  // namespace filosim

@@ -1,18 +1,28 @@
 #pragma once
-// The output folder of a run (docs/outputs.md).
+// The output folder of a run (docs/outputs.md): what may be written into, what may be replaced.
 #include <filesystem>
 
 namespace filosim {
 
-/// Checks, changing nothing, that `out` can be made ready for a run (prepare_output_folder
-/// would accept it): it is missing and its nearest existing ancestor is a folder, or it is an
-/// empty folder, or it holds an earlier filosim run. Throws InputError otherwise, so a bad -o
-/// is reported before any work is done.
-void check_output_folder(const std::filesystem::path& out);
+/// The file filosim writes into an output folder before anything else: a folder that holds it
+/// was made by filosim, even when the run was killed before it wrote its report.
+inline constexpr const char* kOutputFolderMarker = ".filosim";
 
-/// Makes `out` ready for a run: creates it, or empties the outputs of an earlier filosim run in
-/// it (recognised by its run.json). Refuses (InputError) a folder that holds other files, so a
-/// mistyped -o never deletes a user's data.
-void prepare_output_folder(const std::filesystem::path& out);
+/// Checks, changing nothing, that `out` can be made ready (prepare_output_folder would accept
+/// it): it is missing and its nearest existing ancestor is a folder, or it is an empty folder,
+/// or it holds an earlier filosim output that finished or stopped (it has `report`, run.json
+/// for a run, compare.json for a comparison), or, with `force`, any folder filosim wrote (it
+/// has the marker). Throws InputError otherwise, so a bad -o is reported before any work is
+/// done, and a folder filosim did not write is never touched.
+void check_output_folder(const std::filesystem::path& out, bool force,
+                         const char* report = "run.json");
+
+/// Creates `out` if need be and writes the marker into it.
+void mark_output_folder(const std::filesystem::path& out);
+
+/// Makes `out` ready: creates it or empties it (after check_output_folder), and writes the
+/// marker first, so that whatever stops the run later leaves a folder recognised as filosim's.
+void prepare_output_folder(const std::filesystem::path& out, bool force,
+                           const char* report = "run.json");
 
 }  // namespace filosim

@@ -13,6 +13,9 @@ struct RunOptions {
   std::filesystem::path output_folder;
   std::optional<int> threads;  ///< overrides solver.threads; 0 = all cores
   bool progress = false;       ///< draw a progress bar on stderr
+  /// Replace the output folder also when it holds a filosim output that did not finish (a
+  /// killed run): any folder with filosim's marker (docs/outputs.md), never another.
+  bool force = false;
 };
 
 /// Builds the geometry (input errors surface here, before anything is written), prepares the

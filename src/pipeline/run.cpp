@@ -89,7 +89,7 @@ Run::Run(const Scene& scene, const RunOptions& options, int threads, RunObserver
   // Ctrl-C while the geometry was built: stop before anything is written.
   check_interrupt();
   // Everything that can reject the input has run: only now is anything written.
-  prepare_output_folder(options.output_folder);
+  prepare_output_folder(options.output_folder, options.force);
   write_file_atomically(options.output_folder / "scene.resolved.toml",
                         [&](std::ostream& o) { o << write_resolved_scene(scene); });
   if (sim_) log_ = std::make_unique<MechanicsLog>(*context_, scene.effects.collisions.any());
@@ -235,7 +235,7 @@ void run_pipeline(const Scene& scene, const RunOptions& options) {
 void pipeline_internal::run_scene(const Scene& scene, const RunOptions& options,
                                   RunObserver* observer) {
   // A bad -o is bad input: said now, not after the geometry is built.
-  check_output_folder(options.output_folder);
+  check_output_folder(options.output_folder, options.force);
   const int requested = options.threads.value_or(scene.solver.threads);
   const int threads = requested > 0 ? requested : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,

@@ -81,5 +81,71 @@ TEST(InterruptedRun, StepsAndContactsAreWrittenAsTheRunGoes) {
   expect_whole_rows(out / "contacts.csv", lines_of(out / "contacts.csv"));
 }
 
+// A short scene, to rerun into a folder.
+fs::path short_scene(const fs::path& dir) {
+  SmallScene s;
+  s.frames = 2;
+  return write_text(dir, "short.toml", s.toml());
+}
+
+// Every entry under `folder`, as paths relative to it.
+std::vector<std::string> tree(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(folder)) {
+    names.push_back(fs::relative(e.path(), folder).string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// The folder of a killed run (no run.json) is filosim's: a plain rerun refuses it and says that
+// --force replaces it; with --force the new run replaces it whole.
+TEST(InterruptedRun, ForceReplacesAKilledRunsFolder) {
+  const fs::path dir = fresh_folder("interrupted-force");
+  const fs::path out = dir / "out";
+  {
+    FilosimProcess p({"run", long_scene(dir).string(), "-o", out.string()}, dir / "logs");
+    ASSERT_TRUE(wait_for(p, out / "01" / "t002.tif")) << "the run ended before frame 2";
+    p.signal(SIGKILL);
+    p.wait();
+  }
+  ASSERT_FALSE(fs::exists(out / "run.json"));
+  const std::vector<std::string> killed = tree(out);
+
+  const std::string scene = short_scene(dir).string();
+  const ProcessResult refused = run_filosim({"run", scene, "-o", out.string()});
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+  EXPECT_EQ(tree(out), killed) << "a refused run changed the folder";
+
+  const ProcessResult forced = run_filosim({"run", scene, "-o", out.string(), "--force"});
+  ASSERT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_TRUE(fs::exists(out / "run.json"));
+  EXPECT_TRUE(fs::exists(out / "01" / "t001.tif"));
+  EXPECT_FALSE(fs::exists(out / "01" / "t002.tif")) << "the killed run's frames are left";
+  for (const std::string& name : tree(out)) {
+    // Hidden names are temporaries, save the folder's marker (docs/outputs.md).
+    const std::string file = fs::path(name).filename().string();
+    EXPECT_TRUE(file[0] != '.' || file == ".filosim") << "left behind: " << name;
+  }
+}
+
+// --force never replaces a folder that filosim did not write: exit 2, a message saying why,
+// and the folder as it was.
+TEST(InterruptedRun, ForceRefusesAForeignFolder) {
+  const fs::path dir = fresh_folder("interrupted-foreign");
+  const fs::path out = dir / "thesis";
+  fs::create_directories(out / "figures");
+  write_text(out, "thesis.tex", "precious");
+  write_text(out / "figures", "cells.png", "also precious");
+  const std::vector<std::string> before = tree(out);
+  const ProcessResult r =
+      run_filosim({"run", short_scene(dir).string(), "-o", out.string(), "--force"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("not written by filosim"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
+  EXPECT_EQ(tree(out), before);
+}
+
 }  // namespace
 }  // namespace filosim::test

@@ -107,7 +107,11 @@ TEST(CliRun, ABlownUpStepExitsWithOneNamingTheFilopodium) {
   EXPECT_GE(report["frames_written"].get<int>(), 1);
 }
 
-bool is_hidden_temporary(const fs::path& p) { return p.filename().string().front() == '.'; }
+// Hidden names are temporaries, save the folder's marker (docs/outputs.md).
+bool is_hidden_temporary(const fs::path& p) {
+  const std::string name = p.filename().string();
+  return name.front() == '.' && name != ".filosim";
+}
 
 // Ctrl-C during a run: exit code 130, every file under its final name is complete (every TIFF
 // reads back whole, the frames are 0 … n−1 for the n frames run.json reports written), no

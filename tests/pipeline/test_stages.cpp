@@ -193,7 +193,7 @@ std::set<std::string> documented_files(const Scene& s) {
   const bool collisions = s.effects.mechanics && s.effects.collisions.any();
   const bool masks = scene_writes_masks(s), filopodia = scene_has_filopodia(s);
   const std::string seq = o.sequence + "/", gt = o.sequence + "_GT/";
-  std::set<std::string> f = {"scene.resolved.toml", "run.json"};
+  std::set<std::string> f = {".filosim", "scene.resolved.toml", "run.json"};
   if (s.effects.mechanics) f.insert("steps.csv");
   if (collisions) f.insert("contacts.csv");
   if (o.labels) f.insert("tracks.csv");
