@@ -20,7 +20,7 @@ namespace po = boost::program_options;
 
 namespace {
 
-constexpr int kOk = 0, kRuntimeFailure = 1, kBadInput = 2, kInterrupted = 130;
+constexpr int kOk = 0, kRuntimeFailure = 1, kBadInput = 2;
 
 const char* kUsage =
     R"(filosim: synthetic 3D time-lapse microscopy of interacting motile cells with filopodia
@@ -38,7 +38,8 @@ exit codes:
   0    success
   1    runtime failure (numerical trouble, I/O error)
   2    bad input (scene, mesh or PSF file, command-line arguments)
-  130  interrupted (Ctrl-C); every file written so far is complete
+  130  interrupted (Ctrl-C, SIGINT); every file written so far is complete
+  143  stopped by SIGTERM; every file written so far is complete
 
 The scene format is described in docs/scene-format.md, the outputs in docs/outputs.md.
 )";
@@ -226,9 +227,9 @@ int main(int argc, char** argv) {
       std::cerr << "filosim: error: " << filosim::format_diagnostic(d) << "\n";
     }
     return kBadInput;
-  } catch (const filosim::Interrupted&) {
-    std::cerr << "filosim: interrupted\n";
-    return kInterrupted;
+  } catch (const filosim::Interrupted& e) {
+    std::cerr << "filosim: interrupted (" << e.signal_name() << ")\n";
+    return e.exit_code();
   } catch (const std::exception& e) {
     std::cerr << "filosim: error: " << e.what() << "\n";
     return kRuntimeFailure;

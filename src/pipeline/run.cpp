@@ -4,7 +4,6 @@
 
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <optional>
 
 #include "collision/contact_vtk.h"
 #include "collision/start_clearance.h"
@@ -42,9 +41,9 @@ class Run {
   Frame frame(int index) const;
   void consume(const Frame& frame);
   void close_files();
-  void abandon(int frames_done, bool files_closed, const std::optional<std::string>& error);
+  void abandon(int frames_done, bool files_closed, const nlohmann::json& why);
   nlohmann::json report(bool complete, int frames_done);
-  void write_report(bool complete, int frames_done, const std::optional<std::string>& error);
+  void write_report(bool complete, int frames_done, const nlohmann::json& why);
 
   const Scene& scene_;
   const RunOptions& options_;
@@ -157,15 +156,15 @@ void Run::execute() {
       write_previews(*context_, images_ ? images_->kept_frames() : std::map<int, VolumeU16>{},
                      labels_ ? labels_->kept_masks() : std::map<int, LabelMasks>{});
     }
-  } catch (const Interrupted&) {
-    abandon(done, files_closed, std::nullopt);
+  } catch (const Interrupted& i) {
+    abandon(done, files_closed, {{"interrupted_by", i.signal_name()}});
     throw;
   } catch (const std::exception& e) {
-    abandon(done, files_closed, std::string(e.what()));
+    abandon(done, files_closed, {{"error", e.what()}});
     throw;
   }
   progress_->finish();
-  write_report(true, done, std::nullopt);
+  write_report(true, done, nlohmann::json::object());
 }
 
 // The files that cover the whole run (steps.csv and contacts.csv, which grow frame by frame,
@@ -176,10 +175,10 @@ void Run::close_files() {
   if (meshes_) meshes_->finish();
 }
 
-// A run that stops early (Ctrl-C, a failure) still leaves a consistent folder: the per-run
-// files cover the frames written, and run.json says the run is incomplete and why. Nothing here
-// may replace the exception that stopped the run.
-void Run::abandon(int frames_done, bool files_closed, const std::optional<std::string>& error) {
+// A run that stops early (Ctrl-C, SIGTERM, a failure) still leaves a consistent folder: the
+// per-run files cover the frames written, and run.json says the run is incomplete and why (`why`:
+// its keys are added to run.json). Nothing here may replace the exception that stopped the run.
+void Run::abandon(int frames_done, bool files_closed, const nlohmann::json& why) {
   progress_->finish();
   try {
     if (!files_closed) close_files();
@@ -187,7 +186,7 @@ void Run::abandon(int frames_done, bool files_closed, const std::optional<std::s
     log_error(std::string("while closing the files of a stopped run: ") + e.what());
   }
   try {
-    write_report(false, frames_done, error);
+    write_report(false, frames_done, why);
   } catch (const std::exception& e) {
     log_error(std::string("cannot write run.json: ") + e.what());
   }
@@ -219,9 +218,9 @@ nlohmann::json Run::report(bool complete, int frames_done) {
   return r;
 }
 
-void Run::write_report(bool complete, int frames_done, const std::optional<std::string>& error) {
+void Run::write_report(bool complete, int frames_done, const nlohmann::json& why) {
   nlohmann::json r = report(complete, frames_done);
-  if (error) r["error"] = *error;
+  r.update(why);
   write_file_atomically(options_.output_folder / "run.json",
                         [&](std::ostream& o) { o << r.dump(2) << '\n'; });
 }

@@ -9,6 +9,9 @@
 #include <sstream>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
+#include "io/tiff.h"
 #include "pipeline/small_scene.h"
 #include "process.h"
 
@@ -146,6 +149,79 @@ TEST(InterruptedRun, ForceRefusesAForeignFolder) {
   EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
   EXPECT_EQ(tree(out), before);
 }
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// Hidden names are temporaries, save the folder's marker (docs/outputs.md).
+bool is_hidden_temporary(const fs::path& p) {
+  const std::string name = p.filename().string();
+  return name.front() == '.' && name != ".filosim";
+}
+
+struct StopSignal {
+  int signal;
+  int exit_code;
+  const char* name;
+};
+
+class StoppedRun : public ::testing::TestWithParam<StopSignal> {};
+
+// Ctrl-C or SIGTERM during a run: the step under way is finished, then the run stops with exit
+// code 130 or 143; every file under its final name is complete (every TIFF reads back whole,
+// the frames are 0 … n−1 for the n frames run.json reports written), no temporary file is
+// left, and run.json says the run is incomplete and which signal stopped it.
+TEST_P(StoppedRun, EndsWithCompleteFiles) {
+  const StopSignal& stop = GetParam();
+  const fs::path dir = fresh_folder(std::string("interrupted-") + stop.name);
+  const fs::path out = dir / "out";
+  FilosimProcess p({"run", long_scene(dir).string(), "-o", out.string()}, dir / "logs");
+  ASSERT_TRUE(wait_for(p, out / "01" / "t002.tif")) << "the run ended before frame 2";
+  p.signal(stop.signal);
+  const ProcessResult r = p.wait();
+  EXPECT_EQ(r.exit_code, stop.exit_code) << r.err;
+  EXPECT_NE(r.err.find(std::string("interrupted (") + stop.name + ")"), std::string::npos) << r.err;
+
+  ASSERT_TRUE(fs::exists(out / "run.json"));
+  const nlohmann::json report = read_json(out / "run.json");
+  EXPECT_FALSE(report["complete"].get<bool>());
+  EXPECT_EQ(report["interrupted_by"], stop.name);
+  EXPECT_FALSE(report.contains("error"));
+  const int written = report["frames_written"].get<int>();
+  EXPECT_GE(written, 3);
+  EXPECT_LT(written, 200);
+
+  int tiffs = 0;
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    EXPECT_FALSE(is_hidden_temporary(e.path())) << "left behind: " << e.path();
+    if (e.path().extension() != ".tif") continue;
+    ++tiffs;
+    const std::string name = e.path().stem().string();
+    const int frame = std::stoi(name.substr(name.find_first_of("0123456789")));
+    EXPECT_LT(frame, written) << e.path();
+    const TiffStack stack = read_tiff_stack(e.path());
+    EXPECT_EQ(stack.dims, Vec3i(kSizeX, kSizeY, kSizeZ)) << e.path();
+  }
+  EXPECT_EQ(tiffs, 4 * written);  // t, man_seg, man_track, fil per frame
+  // The ground truth of the frames written is complete too: tracks cover exactly them.
+  std::ifstream tracks(out / "01_GT" / "TRA" / "man_track.txt");
+  std::string line;
+  ASSERT_TRUE(std::getline(tracks, line));
+  EXPECT_EQ(line, "1 0 " + std::to_string(written - 1) + " 0");
+  // steps.csv holds the steps of the frames written, and those of the frame under way up to
+  // the step that was finished.
+  const std::vector<std::string> steps = lines_of(out / "steps.csv");
+  expect_whole_rows(out / "steps.csv", steps);
+  EXPECT_GE(steps.size(), 1u + (written - 1) * kStepsPerFrame);
+  EXPECT_LE(steps.size(), 1u + written * kStepsPerFrame);
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, StoppedRun,
+                         ::testing::Values(StopSignal{SIGINT, 130, "SIGINT"},
+                                           StopSignal{SIGTERM, 143, "SIGTERM"}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace filosim::test

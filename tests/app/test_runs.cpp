@@ -1,15 +1,12 @@
 // The command line running scenes: exit codes of runs that fail (bad geometry, numerical
-// failure, Ctrl-C), `validate`'s output, the progress bar.
+// failure), `validate`'s output, the progress bar. Runs stopped by a signal:
+// test_interrupted_runs.cpp.
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <csignal>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
-#include <thread>
 
-#include "io/tiff.h"
 #include "pipeline/small_scene.h"
 #include "process.h"
 #include "scene/loader.h"
@@ -105,64 +102,6 @@ TEST(CliRun, ABlownUpStepExitsWithOneNamingTheFilopodium) {
   EXPECT_FALSE(report["complete"].get<bool>());
   EXPECT_NE(report["error"].get<std::string>().find("step "), std::string::npos);
   EXPECT_GE(report["frames_written"].get<int>(), 1);
-}
-
-// Hidden names are temporaries, save the folder's marker (docs/outputs.md).
-bool is_hidden_temporary(const fs::path& p) {
-  const std::string name = p.filename().string();
-  return name.front() == '.' && name != ".filosim";
-}
-
-// Ctrl-C during a run: exit code 130, every file under its final name is complete (every TIFF
-// reads back whole, the frames are 0 … n−1 for the n frames run.json reports written), no
-// temporary file is left, and run.json says the run is incomplete.
-TEST(CliRun, SigintStopsTheRunWithCompleteFiles) {
-  const fs::path dir = fresh_folder("cli-sigint");
-  SmallScene s;
-  s.frames = 200;
-  s.steps_per_frame = 4;
-  const fs::path scene = write_text(dir, "scene.toml", s.toml());
-  const fs::path out = dir / "out";
-  FilosimProcess p({"run", scene.string(), "-o", out.string()}, dir / "logs");
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(out / "01" / "t002.tif") && p.running() &&
-         std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ASSERT_TRUE(p.running()) << "the run ended before it could be interrupted";
-  p.signal(SIGINT);
-  const ProcessResult r = p.wait();
-  EXPECT_EQ(r.exit_code, 130) << r.err;
-  EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
-
-  ASSERT_TRUE(fs::exists(out / "run.json"));
-  const nlohmann::json report = read_json(out / "run.json");
-  EXPECT_FALSE(report["complete"].get<bool>());
-  const int written = report["frames_written"].get<int>();
-  EXPECT_GE(written, 3);
-  EXPECT_LT(written, s.frames);
-
-  int tiffs = 0;
-  for (const auto& e : fs::recursive_directory_iterator(out)) {
-    EXPECT_FALSE(is_hidden_temporary(e.path())) << "left behind: " << e.path();
-    if (e.path().extension() != ".tif") continue;
-    ++tiffs;
-    const std::string name = e.path().stem().string();
-    const int frame = std::stoi(name.substr(name.find_first_of("0123456789")));
-    EXPECT_LT(frame, written) << e.path();
-    const TiffStack stack = read_tiff_stack(e.path());
-    EXPECT_EQ(stack.dims, Vec3i(kSizeX, kSizeY, kSizeZ)) << e.path();
-  }
-  EXPECT_EQ(tiffs, 4 * written);  // t, man_seg, man_track, fil per frame
-  // The ground truth of the frames written is complete too: tracks cover exactly them.
-  std::ifstream tracks(out / "01_GT" / "TRA" / "man_track.txt");
-  std::string line;
-  ASSERT_TRUE(std::getline(tracks, line));
-  EXPECT_EQ(line, "1 0 " + std::to_string(written - 1) + " 0");
-  std::ifstream steps(out / "steps.csv");
-  int rows = -1;
-  while (std::getline(steps, line)) ++rows;
-  EXPECT_GE(rows, (written - 1) * s.steps_per_frame);
 }
 
 // `validate` prints the resolved scene; that text loads again to the same scene.
