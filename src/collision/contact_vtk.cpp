@@ -1,8 +1,5 @@
 #include "collision/contact_vtk.h"
 
-#include <fstream>
-#include <stdexcept>
-
 namespace filosim {
 namespace {
 
@@ -13,9 +10,7 @@ std::ostream& put(std::ostream& out, const Vec3& v) {
 
 }  // namespace
 
-void write_contacts_vtk(const std::string& path, const std::vector<Contact>& contacts) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
+void write_contacts_vtk(std::ostream& out, const std::vector<Contact>& contacts) {
   out.precision(17);
   const std::size_t n = contacts.size();
   out << "# vtk DataFile Version 3.0\nfilosim contacts\nASCII\nDATASET POLYDATA\n";
@@ -35,7 +30,6 @@ void write_contacts_vtk(const std::string& path, const std::vector<Contact>& con
   for (const Contact& c : contacts) out << static_cast<int>(c.pair_class) << '\n';
   out << "SCALARS used_epa int 1\nLOOKUP_TABLE default\n";
   for (const Contact& c : contacts) out << (c.used_epa ? 1 : 0) << '\n';
-  if (!out) throw std::runtime_error("cannot write " + path);
 }
 
 }  // namespace filosim

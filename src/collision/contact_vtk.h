@@ -10,8 +10,8 @@
 
 namespace filosim {
 
-/// Writes `contacts` to `path` (any existing file is replaced). Throws std::runtime_error when
-/// the file cannot be written.
-void write_contacts_vtk(const std::string& path, const std::vector<Contact>& contacts);
+/// Writes `contacts` to `out` as one VTK file (17 significant digits); the caller checks the
+/// stream's state.
+void write_contacts_vtk(std::ostream& out, const std::vector<Contact>& contacts);
 
 }  // namespace filosim

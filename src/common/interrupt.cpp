@@ -23,6 +23,7 @@ extern "C" void on_signal(int signal_number) {
 void install_interrupt_handler() {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
 bool interrupt_requested() { return g_signal.load() != 0; }

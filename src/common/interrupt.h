@@ -4,7 +4,8 @@
 // signal's number: 130, 143); a second one ends the process at once.
 namespace filosim {
 
-/// Installs the signal handlers (idempotent).
+/// Installs the signal handlers (idempotent). Also ignores SIGXFSZ, so that a file-size limit
+/// (ulimit -f) makes a write fail with an error the run reports, instead of killing it.
 void install_interrupt_handler();
 /// True once an interrupt was received.
 bool interrupt_requested();

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
@@ -10,6 +12,10 @@
 namespace filosim {
 namespace {
 std::atomic<unsigned> g_counter{0};
+
+// Why the stream's last operation failed (a full disk, a file-size limit), as far as errno
+// tells: a file stream sets no error code of its own.
+std::string reason() { return errno != 0 ? std::string(": ") + std::strerror(errno) : ""; }
 }  // namespace
 
 AtomicFile::AtomicFile(std::filesystem::path final_path) : final_path_(std::move(final_path)) {
@@ -40,11 +46,13 @@ void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& write) {
   AtomicFile file(path);
   {
+    errno = 0;
     std::ofstream out(file.temp_path(), std::ios::binary);
-    if (!out) throw std::runtime_error("cannot create " + file.temp_path().string());
+    if (!out) throw std::runtime_error("cannot create " + file.temp_path().string() + reason());
+    errno = 0;
     write(out);
-    out.flush();
-    if (!out) throw std::runtime_error("error while writing " + path.string());
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + path.string() + reason());
   }
   file.commit();
 }

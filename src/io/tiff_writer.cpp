@@ -1,7 +1,9 @@
 // Writing 3D TIFF stacks.
 #include "io/tiff.h"
 
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <stdexcept>
 #include <type_traits>
 
@@ -71,8 +73,11 @@ void write_stack(const std::filesystem::path& path, std::span<const T> values,
       // libtiff's write API takes a non-const buffer but does not modify it without compression.
       void* data = const_cast<T*>(values.data() + page * static_cast<std::size_t>(k));
       const tmsize_t bytes = static_cast<tmsize_t>(page * sizeof(T));
+      errno = 0;
       if (TIFFWriteEncodedStrip(t, 0, data, bytes) != bytes || !TIFFWriteDirectory(t)) {
-        throw std::runtime_error("cannot write " + path.string() + ": " + messages.errors);
+        // libtiff's message says where the write failed; errno says why (a full disk).
+        const std::string why = errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "";
+        throw std::runtime_error("cannot write " + path.string() + ": " + messages.errors + why);
       }
     }
   }  // TIFFClose flushes

@@ -1,5 +1,10 @@
 #include "pipeline/output_folder.h"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -16,6 +21,20 @@ namespace fs = std::filesystem;
   throw InputError({out.string(), 0, 0, ""}, why);
 }
 
+// A folder that cannot be written is no bad input but an I/O failure (exit code 1); said
+// before any work is done.
+[[noreturn]] void cannot_write(const fs::path& out, const std::string& why) {
+  throw std::runtime_error("cannot write the output folder " + out.string() + ": " + why);
+}
+
+// `folder`: `out` itself, or the folder that `out` would be created in.
+void check_writable(const fs::path& out, const fs::path& folder) {
+  if (::access(folder.c_str(), W_OK | X_OK) != 0) {
+    const std::string why = std::strerror(errno);
+    cannot_write(out, folder == out ? why : folder.string() + ": " + why);
+  }
+}
+
 }  // namespace
 
 void check_output_folder(const fs::path& out, bool force, const char* report) {
@@ -24,12 +43,12 @@ void check_output_folder(const fs::path& out, bool force, const char* report) {
     // create_directories would fail on a path through a file: say so now, as bad input.
     fs::path ancestor = fs::absolute(out).parent_path();
     while (!fs::exists(ancestor)) ancestor = ancestor.parent_path();
-    if (!fs::is_directory(ancestor)) {
-      refuse(out, "cannot create the output folder: " + ancestor.string() + " is not a folder");
-    }
+    if (!fs::is_directory(ancestor)) cannot_write(out, ancestor.string() + " is not a folder");
+    check_writable(out, ancestor);
     return;
   }
-  if (!fs::is_directory(out)) refuse(out, "the output path exists and is not a folder");
+  if (!fs::is_directory(out)) cannot_write(out, "it exists and is not a folder");
+  check_writable(out, out);
   if (fs::is_empty(out) || fs::exists(out / report)) return;
   const bool filosims = fs::exists(out / kOutputFolderMarker);
   if (filosims && force) return;

@@ -13,7 +13,9 @@ inline constexpr const char* kOutputFolderMarker = ".filosim";
 /// or it holds an earlier filosim output that finished or stopped (it has `report`, run.json
 /// for a run, compare.json for a comparison), or, with `force`, any folder filosim wrote (it
 /// has the marker). Throws InputError otherwise, so a bad -o is reported before any work is
-/// done, and a folder filosim did not write is never touched.
+/// done, and a folder filosim did not write is never touched; throws std::runtime_error (an I/O
+/// failure) if `out` cannot be written: it is a file, or it or the folder it would be made in is
+/// not writable.
 void check_output_folder(const std::filesystem::path& out, bool force,
                          const char* report = "run.json");
 

@@ -109,10 +109,9 @@ void Run::advance_to(int index) {
   log_->flush();
   if (plans(plan_, "output.contacts")) {
     ScopedStage stage(clock_, "output.contacts");
-    AtomicFile file(options_.output_folder / "meshes" /
-                    ("contacts_" + context_->frame_number(index) + ".vtk"));
-    write_contacts_vtk(file.temp_path().string(), sim_->last_contacts());
-    file.commit();
+    write_file_atomically(
+        options_.output_folder / "meshes" / ("contacts_" + context_->frame_number(index) + ".vtk"),
+        [&](std::ostream& o) { write_contacts_vtk(o, sim_->last_contacts()); });
   }
 }
 
@@ -180,10 +179,20 @@ void Run::close_files() {
 // its keys are added to run.json). Nothing here may replace the exception that stopped the run.
 void Run::abandon(int frames_done, bool files_closed, const nlohmann::json& why) {
   progress_->finish();
-  try {
-    if (!files_closed) close_files();
-  } catch (const std::exception& e) {
-    log_error(std::string("while closing the files of a stopped run: ") + e.what());
+  if (!files_closed) {
+    // Each file on its own: one that cannot be written (a full disk) does not keep the others
+    // from recording the frames written.
+    const auto close = [](auto& sink) {
+      if (!sink) return;
+      try {
+        sink->finish();
+      } catch (const std::exception& e) {
+        log_error(std::string("while closing the files of a stopped run: ") + e.what());
+      }
+    };
+    close(log_);
+    close(labels_);
+    close(meshes_);
   }
   try {
     write_report(false, frames_done, why);

@@ -40,10 +40,12 @@ std::filesystem::path unique_log_folder() {
 }  // namespace
 
 FilosimProcess::FilosimProcess(const std::vector<std::string>& args,
-                               const std::filesystem::path& log_folder, bool stderr_terminal)
+                               const std::filesystem::path& log_folder, bool stderr_terminal,
+                               const std::vector<std::string>& wrapper)
     : out_(log_folder / "stdout.txt"), err_(log_folder / "stderr.txt") {
   std::filesystem::create_directories(log_folder);
-  std::vector<std::string> argv_text = {::filosim::test::executable()};
+  std::vector<std::string> argv_text = wrapper;
+  argv_text.push_back(::filosim::test::executable());
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_text) argv.push_back(a.data());
@@ -69,8 +71,7 @@ FilosimProcess::FilosimProcess(const std::vector<std::string>& args,
   }
   const int rc = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0)
-    throw std::runtime_error(std::string("cannot start ") + ::filosim::test::executable());
+  if (rc != 0) throw std::runtime_error("cannot start " + argv_text[0]);
 }
 
 FilosimProcess::~FilosimProcess() {

@@ -18,8 +18,10 @@ struct ProcessResult {
 class FilosimProcess {
  public:
   /// `stderr_terminal`: stderr is the slave side of a pseudo-terminal (read back by wait()).
+  /// `wrapper`: a command that runs filosim for the test, by absolute path and with its own
+  /// arguments before filosim's path (e.g. prlimit with a file-size limit).
   FilosimProcess(const std::vector<std::string>& args, const std::filesystem::path& log_folder,
-                 bool stderr_terminal = false);
+                 bool stderr_terminal = false, const std::vector<std::string>& wrapper = {});
   ~FilosimProcess();
   FilosimProcess(const FilosimProcess&) = delete;
   FilosimProcess& operator=(const FilosimProcess&) = delete;

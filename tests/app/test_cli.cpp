@@ -27,7 +27,7 @@ TEST(Cli, HelpListsTheCommandsAndTheExitCodes) {
     const ProcessResult r = run_filosim({flag});
     EXPECT_EQ(r.exit_code, 0) << flag;
     for (const char* text : {"filosim run SCENE -o OUT", "filosim validate SCENE", "--version",
-                             "exit codes", "0 ", "1 ", "2 ", "130"}) {
+                             "exit codes", "0 ", "1 ", "2 ", "130", "143"}) {
       EXPECT_NE(r.out.find(text), std::string::npos) << flag << " lacks '" << text << "'";
     }
   }
@@ -38,7 +38,7 @@ TEST(Cli, SubcommandHelpListsItsOptions) {
        std::vector<std::vector<std::string>>{{"help", "run"}, {"run", "--help"}, {"run", "-h"}}) {
     const ProcessResult r = run_filosim(args);
     EXPECT_EQ(r.exit_code, 0) << args[0] << ' ' << args[1];
-    for (const char* option : {"--output", "--threads", "--quiet", "--help"}) {
+    for (const char* option : {"--output", "--threads", "--force", "--quiet", "--help"}) {
       EXPECT_NE(r.out.find(option), std::string::npos)
           << args[0] << ' ' << args[1] << ": " << option;
     }
@@ -147,17 +147,18 @@ TEST(Cli, AMalformedSceneExitsWithTwoAndWritesNothing) {
   EXPECT_EQ(run_filosim({"validate", broken.string()}).exit_code, 2);
 }
 
-// A bad -o is refused before anything is built: a file, a folder of other files, a path
-// through a file.
-TEST(Cli, ABadOutputFolderExitsWithTwoAndTouchesNothing) {
+// A bad -o is refused before anything is built: a folder of other files (bad input, 2), a
+// file or a path through a file (cannot be written, 1; docs/outputs.md, "Exit codes").
+TEST(Cli, ABadOutputFolderIsRefusedAndTouchesNothing) {
   const fs::path dir = fresh_folder("cli-bad-output");
   const std::string scene = write_text(dir, "scene.toml", SmallScene{}.toml()).string();
   const fs::path file = write_text(dir, "notes.txt", "precious");
   fs::create_directories(dir / "thesis");
   write_text(dir / "thesis", "chapter1.tex", "precious");
-  for (const fs::path& out : {file, dir / "thesis", file / "out"}) {
+  for (const auto& [out, code] : {std::pair{file, 1}, {dir / "thesis", 2}, {file / "out", 1}}) {
     const ProcessResult r = run_filosim({"run", scene, "-o", out.string()}, 20.0);
-    EXPECT_EQ(r.exit_code, 2) << out << ": " << r.err;
+    EXPECT_EQ(r.exit_code, code) << out << ": " << r.err;
+    EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
   }
   EXPECT_TRUE(fs::exists(dir / "thesis" / "chapter1.tex"));
   EXPECT_EQ(fs::file_size(file), 8u);

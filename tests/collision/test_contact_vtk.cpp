@@ -1,7 +1,6 @@
 // The VTK debug export: a file ParaView reads, holding what the contacts hold.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <sstream>
 
 #include "collision/contact_vtk.h"
@@ -20,11 +19,8 @@ TEST(ContactVtk, PointsLinesNormalsAndGaps) {
   contacts[1].gap_um = -0.05;
   contacts[1].pair_class = PairClass::obstacle;
   contacts[1].used_epa = true;
-  const std::string path = ::testing::TempDir() + "filosim_contacts.vtk";
-  write_contacts_vtk(path, contacts);
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
+  std::ostringstream text;
+  write_contacts_vtk(text, contacts);
   const std::string s = text.str();
   EXPECT_EQ(s.rfind("# vtk DataFile Version 3.0\n", 0), 0u);
   // The points read back exactly (17 digits).
@@ -42,7 +38,6 @@ TEST(ContactVtk, PointsLinesNormalsAndGaps) {
             std::string::npos);
   EXPECT_NE(s.find("SCALARS pair_class int 1\nLOOKUP_TABLE default\n0\n4\n"), std::string::npos);
   EXPECT_NE(s.find("SCALARS used_epa int 1\nLOOKUP_TABLE default\n0\n1\n"), std::string::npos);
-  EXPECT_THROW(write_contacts_vtk("/nonexistent/dir/c.vtk", contacts), std::runtime_error);
 }
 
 }  // namespace

@@ -42,13 +42,18 @@ void MechanicsLog::frame_contacts(int frame, const std::vector<PairContacts>& pa
 }
 
 void MechanicsLog::flush() {
-  drain(steps_, *steps_file_);
-  if (contacts_file_) drain(contacts_, *contacts_file_);
+  try {
+    drain(steps_, *steps_file_);
+    if (contacts_file_) drain(contacts_, *contacts_file_);
+  } catch (...) {
+    flush_failed_ = true;
+    throw;
+  }
 }
 
 void MechanicsLog::finish() {
   if (!steps_file_->is_open()) return;  // already finished (a failed run closes what it can)
-  flush();
+  if (!flush_failed_) flush();
   steps_file_->close();
   if (contacts_file_) contacts_file_->close();
 }

@@ -21,12 +21,14 @@ class MechanicsLog {
   void frame_contacts(int frame, const std::vector<PairContacts>& pairs);
   /// Appends the rows recorded since the last flush to the files.
   void flush();
-  /// Flushes and closes both files (once; later calls do nothing).
+  /// Flushes and closes both files (once; later calls do nothing). After a flush that failed
+  /// (a full disk) it only closes them: the rows that did not fit are not tried again.
   void finish();
 
  private:
   std::unique_ptr<AppendFile> steps_file_, contacts_file_;
   std::ostringstream steps_, contacts_;
+  bool flush_failed_ = false;
 };
 
 }  // namespace filosim::pipeline_internal
