@@ -150,6 +150,28 @@ TEST(InterruptedRun, ForceRefusesAForeignFolder) {
   EXPECT_EQ(tree(out), before);
 }
 
+// `compare` follows the same rules for its folder: one left by a killed comparison (the
+// markers, the fem run's first frame, no compare.json) is refused without --force, naming it,
+// and replaced with it.
+TEST(InterruptedRun, CompareForceReplacesAKilledComparison) {
+  const fs::path dir = fresh_folder("interrupted-compare");
+  const fs::path out = dir / "out";
+  fs::create_directories(out / "fem" / "01");
+  write_text(out, ".filosim", "filosim\n");
+  write_text(out / "fem", ".filosim", "filosim\n");
+  write_text(out / "fem" / "01", "t000.tif", "the killed run's frame");
+  const std::string scene = short_scene(dir).string();
+  const ProcessResult refused = run_filosim({"compare", scene, "-o", out.string()});
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+  EXPECT_TRUE(fs::exists(out / "fem" / "01" / "t000.tif"));
+  const ProcessResult forced = run_filosim({"compare", scene, "-o", out.string(), "--force"});
+  ASSERT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_TRUE(fs::exists(out / "compare.json"));
+  EXPECT_TRUE(fs::exists(out / "fem" / "run.json"));
+  EXPECT_TRUE(fs::exists(out / "rigid" / "run.json"));
+}
+
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream in(p);
   return nlohmann::json::parse(in);
