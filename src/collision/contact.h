@@ -4,25 +4,34 @@
 // Conventions, for every pair kind:
 // - Side a and side b: a has the smaller component id, except that an obstacle is always b. For
 //   two segments of one chain, a has the smaller segment index.
-// - point: the closest point on the primitive's core, i.e. on the triangle, on the capsule's
-//   axis, or on the obstacle's surface; for triangles and segments it is exactly
-//   Σ weights[i] · x(nodes[i]) at the positions of the last detection.
+// - point: a point on the primitive's core, i.e. on the triangle, on the capsule's axis, or on
+//   the obstacle's surface: the closest one, or the one the rules below name; for triangles and
+//   segments it is exactly Σ weights[i] · x(nodes[i]) at the positions it was measured at.
 // - normal n: unit, from a to b: moving b along n (or a against it) opens the gap.
 // - gap_um = n · (b.point − a.point) − (a.radius_um + b.radius_um): the signed
-//   surface-to-surface distance, positive when apart. The constraint layer subtracts
+//   surface-to-surface distance along n, positive when apart. The constraint layer subtracts
 //   contact_distance from it.
 // When the surfaces already interpenetrate the gap is negative and n still pushes the pair
 // apart:
-// - Disjoint primitives (positive core distance d along the unit direction u from a's point to
-//   b's): n = u and gap = d − radii, unless one point lies directly behind the other side's
-//   triangle (its orthogonal projection onto the triangle's plane falls inside the triangle, on
-//   the side opposite the outward normal): then that point is inside the body (or mesh
-//   obstacle) there, n = −u and gap = −d − radii. Only "directly behind a face" counts as
-//   inside: behind a triangle's edge or vertex a point may well be outside the body, so those
-//   pairs keep the unsigned distance.
-// - Intersecting triangles: n = normalize(n_a − n_b) from the outward normals (n_a when they
-//   are parallel), and gap = −(the distance b must move along n until the two triangles only
-//   touch); touching triangles get gap 0.
+// - Two body surfaces (triangle against triangle, different cells or within one): the row
+//   pushes along the bisector of the two outward normals, n = normalize(n_a − n_b), along which
+//   every pair of a contact patch pushes the same way, and the gap is measured along n between
+//   the points of the two triangles that face each other along it: gap = −(how far b must move
+//   along n until the triangles only touch), negative when they cross. The closest-point
+//   direction is no row direction here: when a vertex slides past an edge of the other surface
+//   the triangles cross without either closest point lying behind the other face, and that
+//   direction flips while the distance stays positive. Triangles within the alarm distance that
+//   do not face each other along n (no line along n meets both) are no contact: they cannot meet
+//   by moving along it, and the neighbouring pairs that face carry the patch there. Where the
+//   outward normals are alike (parallel, same way), there is no bisector: the pair is then
+//   measured as disjoint primitives are (below), touching ones along n_a.
+// - Disjoint primitives other than two triangles (positive core distance d along the unit
+//   direction u from a's point to b's): n = u and gap = d − radii, unless one point lies
+//   directly behind the other side's triangle (its orthogonal projection onto the triangle's
+//   plane falls inside the triangle, on the side opposite the outward normal): then that point
+//   is inside the body (or mesh obstacle) there, n = −u and gap = −d − radii. Only "directly
+//   behind a face" counts as inside: behind a triangle's edge or vertex a point may well be
+//   outside the body, so those pairs keep the unsigned distance.
 // - A capsule axis crossing a triangle, or a capsule axis or triangle intersecting a convex
 //   obstacle: EPA's minimal separation (used_epa = true). For a capsule through a triangle it
 //   is kept where it leaves through the triangle's face; where it would leave sideways through
@@ -55,12 +64,13 @@
 //   taken as inside, so parts of a mesh obstacle thinner than the alarm distance are not
 //   supported.
 // Which pairs are reported: every pair of an enabled class whose unsigned surface distance is
-// below the alarm distance (planes: whose signed height is; a point further inside a body than
-// the alarm distance is not seen from the faces above it, and proactive detection keeps it from
-// getting there). One contact per pair of
+// below the alarm distance (of two body triangles: those that face each other along n) (planes:
+// whose signed height is; a point further inside a body than the alarm distance is not seen from
+// the faces above it, and proactive detection keeps it from getting there). One contact per pair of
 // primitives; an obstacle's primitives are its convex pieces, triangles and planes.
 #include <array>
 #include <cstdint>
+#include <tuple>
 
 #include "common/types.h"
 
@@ -95,6 +105,29 @@ struct ContactSide {
   Vec3 weights = Vec3::Zero();           ///< interpolation weights of nodes, summing to 1
   Vec3 point_um = Vec3::Zero();          ///< closest point on the core [µm]
   double radius_um = 0.0;                ///< capsule radius; 0 for triangles and obstacles
+
+  /// Σ weights[i] · x(nodes[i]): the side's point at node positions x (its component's);
+  /// zero for an obstacle.
+  Vec3 point_at(const Mat3X& x) const {
+    Vec3 p = Vec3::Zero();
+    for (int i = 0; i < node_count; ++i)
+      p += weights[i] * x.col(nodes[static_cast<std::size_t>(i)]);
+    return p;
+  }
+};
+
+/// The two primitives of a pair, in contact.h's side order: what identifies a contact from step
+/// to step (held pairs, warm starts).
+struct PrimitivePair {
+  int component_a = -1;
+  int primitive_a = -1;
+  int component_b = -1;
+  int primitive_b = -1;
+  PairClass pair_class = PairClass::body_body;
+
+  auto key() const { return std::tie(component_a, primitive_a, component_b, primitive_b); }
+  bool operator==(const PrimitivePair& o) const { return key() == o.key(); }
+  bool operator<(const PrimitivePair& o) const { return key() < o.key(); }
 };
 
 struct Contact {
@@ -104,6 +137,14 @@ struct Contact {
   double gap_um = 0.0;          ///< n · (b.point − a.point) − (a.radius + b.radius) [µm]
   PairClass pair_class = PairClass::body_body;
   bool used_epa = false;  ///< the penetration depth came from Bullet's EPA
+
+  PrimitivePair primitives() const {
+    return {a.component, a.primitive, b.component, b.primitive, pair_class};
+  }
+  /// Between two body surfaces (triangle against triangle).
+  bool between_surfaces() const {
+    return a.kind == PrimitiveKind::triangle && b.kind == PrimitiveKind::triangle;
+  }
 };
 
 }  // namespace filosim

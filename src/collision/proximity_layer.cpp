@@ -19,7 +19,7 @@ namespace filosim {
 struct ProximityLayer::Impl {
   ProximitySettings settings;
   ComponentList components;
-  std::vector<Candidate> candidates;
+  std::vector<PrimitivePair> candidates;
   btDbvt traversal;  ///< only its stack is used, kept from detection to detection
   std::vector<Contact> contacts;
   std::vector<std::optional<Contact>> found;  ///< per candidate, in candidate order
@@ -90,6 +90,20 @@ ProximityLayer::ProximityLayer(const ProximitySettings& settings) {
 ProximityLayer::~ProximityLayer() = default;
 
 namespace {
+
+// The alarm distance of measure(): beyond any scene, yet finite, since Bullet's GJK squares its
+// bound with the shapes' margins (an infinite one made it loop).
+constexpr double kAnyDistanceUm = 1e9;
+
+// A contact against a mesh face with a's point moved to a's current positions (measure()).
+Contact moved_against_face(const Contact& earlier, const ProximityComponent& a) {
+  const Mat3X& x = a.body ? a.body->positions : a.chain->positions();
+  Contact c = earlier;
+  c.a.point_um = c.a.point_at(x);
+  c.gap_um = c.normal.dot(c.b.point_um - c.a.point_um) - (c.a.radius_um + c.b.radius_um);
+  c.used_epa = false;
+  return c;
+}
 
 void require_finite(const Eigen::Ref<const Mat3X>& positions, const std::string& what) {
   // A NaN box overlaps nothing: contacts would vanish without a word.
@@ -208,6 +222,28 @@ const std::vector<Contact>& ProximityLayer::detect() {
   m.stats.last = f;
   m.stats.total += f;
   return m.contacts;
+}
+
+std::vector<Contact> ProximityLayer::measure(std::span<const Contact> earlier) {
+  Impl& m = *impl_;
+  std::vector<Contact> out;
+  for (const Contact& e : earlier) {
+    const PrimitivePair p = e.primitives();
+    const ProximityComponent& a = m.at(p.component_a);
+    const ProximityComponent& b = m.at(p.component_b);
+    if (!a.active || !b.active || p.primitive_a < 0 || p.primitive_a >= a.primitive_count() ||
+        p.primitive_b < 0 || p.primitive_b >= b.primitive_count()) {
+      throw std::out_of_range("no primitive pair (" + std::to_string(p.component_a) + ":" +
+                              std::to_string(p.primitive_a) + ", " + std::to_string(p.component_b) +
+                              ":" + std::to_string(p.primitive_b) + ") in the proximity layer");
+    }
+    if (b.obstacle && b.obstacle->is_face(p.primitive_b)) {
+      out.push_back(moved_against_face(e, a));
+    } else if (auto c = narrowphase(m.components, p, m.gjk.local(), kAnyDistanceUm)) {
+      out.push_back(*c);
+    }
+  }
+  return out;
 }
 
 int ProximityLayer::component_count() const { return static_cast<int>(impl_->components.size()); }

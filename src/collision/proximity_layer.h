@@ -18,6 +18,7 @@
 // With no pair class on there is nothing to detect: the constructor refuses, so a caller builds
 // no layer at all (scene_proximity.h returns none), and no Bullet object exists.
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "collision/contact.h"
@@ -78,6 +79,15 @@ class ProximityLayer {
   /// Refit, broadphase, narrowphase: every primitive pair of an enabled class closer than the
   /// alarm distance, in a deterministic order. The reference is valid until the next call.
   const std::vector<Contact>& detect();
+  /// The contacts of pairs measured before (at the step's start, say) at the current positions,
+  /// whatever their distance now (no alarm filter), in the given order: by the routines of
+  /// detect(), except against the face of a mesh obstacle. There the face's plane at the earlier
+  /// point stays the obstacle's surface and the primitive's point moves with its earlier weights:
+  /// a primitive sunk behind a face's rim belongs to the nearer side by contact.h's rule, and
+  /// that side's pair need not be among these. Pairs that are no contact by contact.h's rules
+  /// (two body triangles that do not face each other along their bisector) are left out. Throws
+  /// std::out_of_range for a pair whose components or primitives the layer does not have.
+  std::vector<Contact> measure(std::span<const Contact> earlier);
 
   int component_count() const;
   ComponentKind kind(int component) const;

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "geometry/component_index.h"
+
 namespace filosim {
 
 std::unique_ptr<ProximityLayer> make_scene_proximity(const Scene& scene, const Geometry& geometry) {
@@ -14,22 +16,34 @@ std::unique_ptr<ProximityLayer> make_scene_proximity(const Scene& scene, const G
                                                      const ProximitySettings& settings) {
   const CollisionClasses& classes = settings.classes;
   auto layer = std::make_unique<ProximityLayer>(settings);
+  const ComponentIndex index(scene, geometry);
   for (const CellGeometry& cell : geometry.cells) {
     layer->add_body(cell.label, cell.surface, cell.mesh.rest_positions);
   }
-  for (const FilopodiumGeometry& f : geometry.filopodia) {
-    int body = -1;
-    for (std::size_t i = 0; i < geometry.cells.size(); ++i) {
-      if (geometry.cells[i].label == f.cell) body = body_component(static_cast<int>(i));
+  for (int j = 0; j < index.filopodia(); ++j) {
+    const FilopodiumGeometry& f = geometry.filopodia[static_cast<std::size_t>(j)];
+    const int cell = index.cell_of(index.filopodium(j));
+    if (cell < 0 || cell >= index.cells()) {
+      throw std::invalid_argument("a filopodium's cell has no body");
     }
-    if (body < 0) throw std::invalid_argument("a filopodium's cell has no body");
-    layer->add_chain(f.cell, f.radius_um, f.rest_positions, {body, f.root_embedding.tet});
+    layer->add_chain(f.cell, f.radius_um, f.rest_positions,
+                     {index.body(cell), f.root_embedding.tet});
   }
   if (classes.obstacle) {
     for (const ObstacleSpec& o : scene.obstacles) layer->add_obstacle(o);
     if (scene.info.walls) layer->add_walls(scene.info.domain_min_um, scene.info.domain_max_um);
   }
   return layer;
+}
+
+void set_frame_positions(ProximityLayer& layer, const ComponentIndex& index, const Frame& frame) {
+  for (int c = 0; c < index.cells(); ++c) {
+    layer.set_positions(index.body(c), frame.body_positions[static_cast<std::size_t>(c)]);
+  }
+  for (int k = 0; k < index.filopodia(); ++k) {
+    layer.set_positions(index.filopodium(k),
+                        frame.filopodium_positions[static_cast<std::size_t>(k)]);
+  }
 }
 
 }  // namespace filosim

@@ -4,25 +4,23 @@
 
 #include "collision/proximity_layer.h"
 #include "geometry/cell_geometry.h"
+#include "geometry/component_index.h"
+#include "geometry/frame.h"
 #include "scene/scene.h"
 
 namespace filosim {
 
 /// None when effects.collisions is empty: then nothing of Bullet is created at all. Otherwise
-/// component ids are, in order: the body of geometry.cells[i] is i; filopodium j
-/// (geometry.filopodia[j]) is cells.size() + j, rooted in its cell's body; then, only when the
-/// obstacle class is on, the scene's obstacles in file order and the walls (walls = true).
-/// Positions are the rest positions. Throws InputError for unreadable obstacle files.
+/// the component ids are those of geometry/component_index.h, each filopodium rooted in its
+/// cell's body; the obstacles and walls (walls = true) are added only when the obstacle class
+/// is on. Positions are the rest positions. Throws InputError for unreadable obstacle files.
 std::unique_ptr<ProximityLayer> make_scene_proximity(const Scene& scene, const Geometry& geometry);
 /// The same with other settings than the scene's (the start check queries only the obstacle
 /// class): obstacles and walls are added when settings.classes.obstacle is on.
 std::unique_ptr<ProximityLayer> make_scene_proximity(const Scene& scene, const Geometry& geometry,
                                                      const ProximitySettings& settings);
 
-/// Component ids of make_scene_proximity's layer.
-inline int body_component(int cell_index) { return cell_index; }
-inline int chain_component(const Geometry& g, int filopodium_index) {
-  return static_cast<int>(g.cells.size()) + filopodium_index;
-}
+/// Hands a frame's body and filopodium positions to a layer of make_scene_proximity.
+void set_frame_positions(ProximityLayer& layer, const ComponentIndex& index, const Frame& frame);
 
 }  // namespace filosim

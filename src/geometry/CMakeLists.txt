@@ -8,6 +8,7 @@ filosim_add_module(geometry
     centerline.cpp
     clearance.cpp
     clearance_world.cpp
+    component_index.cpp
     closest_points.cpp
     filopodia_placement.cpp
     filopodium_builder.cpp

@@ -70,6 +70,9 @@ struct ConstraintRow {
   /// rows of a root); -1: a row of its own. Contacts have -1.
   int block = -1;
   ConstraintKey key;
+  /// The index of the record the row was made from in its maker's list (a contact row: its
+  /// contact); -1 for rows that have none (roots).
+  int source = -1;
 };
 
 /// Structural problems of a row list (component or DoF out of range, block id on a contact,

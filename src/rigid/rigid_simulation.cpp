@@ -74,11 +74,11 @@ struct RigidSimulation::Impl {
   void exclude_touching_at_rest();
   void substep(double frame_start, double frame_end);
   void measure();
-  std::string component_name(int id) const;
   double body_margin(int component) const;
 
   const Scene& scene;
   const Geometry& geometry;
+  ComponentIndex index;
   RigidReport report;
   std::unique_ptr<PairFilter> filter;
   std::unique_ptr<RigidWorld> world;
@@ -97,7 +97,7 @@ struct RigidSimulation::Impl {
 };
 
 RigidSimulation::Impl::Impl(const Scene& s, const Geometry& g)
-    : scene(s), geometry(g), proximity(make_scene_proximity(s, g)) {
+    : scene(s), geometry(g), index(s, g), proximity(make_scene_proximity(s, g)) {
   std::vector<Kind> kinds;
   std::vector<int> cell_of;
   for (const CellGeometry& c : g.cells) {
@@ -123,9 +123,9 @@ RigidSimulation::Impl::Impl(const Scene& s, const Geometry& g)
   build_cells();
   build_chains(layouts);
   if (s.effects.collisions.obstacle) {
-    obstacles = std::make_unique<StaticObstacles>(
-        world->world(), s, static_cast<int>(g.cells.size() + g.filopodia.size()),
-        btBroadphaseProxy::StaticFilter, btBroadphaseProxy::AllFilter);
+    obstacles = std::make_unique<StaticObstacles>(world->world(), s, index.obstacle(0),
+                                                  btBroadphaseProxy::StaticFilter,
+                                                  btBroadphaseProxy::AllFilter);
   }
   exclude_touching_at_rest();
   report.excluded_pairs = filter->excluded_pairs();
@@ -168,7 +168,7 @@ void RigidSimulation::Impl::build_cells() {
     info.m_restitution = 0.0;
     cell.body = std::make_unique<btRigidBody>(info);
     cell.body->setActivationState(DISABLE_DEACTIVATION);
-    cell.body->setUserIndex(static_cast<int>(i));
+    cell.body->setUserIndex(index.body(static_cast<int>(i)));
     cell.body->setUserIndex2(-1);
     world->world().addRigidBody(cell.body.get(), btBroadphaseProxy::DefaultFilter,
                                 btBroadphaseProxy::AllFilter);
@@ -190,9 +190,8 @@ void RigidSimulation::Impl::build_chains(const std::vector<ChainLayout>& layouts
     const FilopodiumGeometry& fil = geometry.filopodia[f];
     chains.push_back(std::make_unique<CapsuleChain>(
         world->world(), fil, layouts[f], dynamics,
-        *cells[static_cast<std::size_t>(fil.cell - 1)].body,
-        static_cast<int>(geometry.cells.size() + f), btBroadphaseProxy::DefaultFilter,
-        btBroadphaseProxy::AllFilter));
+        *cells[static_cast<std::size_t>(fil.cell - 1)].body, index.filopodium(static_cast<int>(f)),
+        btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter));
     report.chain_time_constants_s.push_back(1.0 / chains.back()->first_mode_rad_per_s());
     const btRigidBody& body = *cells[static_cast<std::size_t>(fil.cell - 1)].body;
     root_in_body.push_back(body.getWorldTransform().inverse() * bt(fil.rest_positions.col(0)));
@@ -245,29 +244,16 @@ double RigidSimulation::Impl::body_margin(int component) const {
   return filter->kind(component) == Kind::body ? scene.solver.contact_distance_um : 0.0;
 }
 
-std::string RigidSimulation::Impl::component_name(int id) const {
-  const int n_cells = static_cast<int>(geometry.cells.size());
-  const int n_chains = static_cast<int>(geometry.filopodia.size());
-  if (id < n_cells)
-    return "cell" + std::to_string(geometry.cells[static_cast<std::size_t>(id)].label);
-  if (id < n_cells + n_chains) {
-    const FilopodiumGeometry& f = geometry.filopodia[static_cast<std::size_t>(id - n_cells)];
-    return "cell" + std::to_string(f.cell) + ".fil" + std::to_string(f.label);
-  }
-  return obstacles->names()[static_cast<std::size_t>(id - n_cells - n_chains)];
-}
-
 // The penetration measurement: the FEM engine's proximity detection on the rigidly moved
 // meshes and the chains' centrelines.
 void RigidSimulation::Impl::measure() {
   measured.clear();
   if (!proximity) return;
   for (std::size_t c = 0; c < cells.size(); ++c) {
-    proximity->set_positions(body_component(static_cast<int>(c)), cells[c].positions());
+    proximity->set_positions(index.body(static_cast<int>(c)), cells[c].positions());
   }
   for (std::size_t k = 0; k < chains.size(); ++k) {
-    proximity->set_positions(chain_component(geometry, static_cast<int>(k)),
-                             chains[k]->node_positions());
+    proximity->set_positions(index.filopodium(static_cast<int>(k)), chains[k]->node_positions());
   }
   measured = proximity->detect();
   for (const Contact& c : measured) {
@@ -384,8 +370,8 @@ std::vector<PairContacts> RigidSimulation::contact_pairs() const {
     PairContacts& p = pairs[{a, b}];
     if (p.rows == 0) {
       p.pair_class = s.filter->pair_class(a, b);
-      p.a = s.component_name(a);
-      p.b = s.component_name(b);
+      p.a = s.index.name(a);
+      p.b = s.index.name(b);
       p.min_gap_um = INFINITY;
     }
     for (int i = 0; i < manifold->getNumContacts(); ++i) {

@@ -29,7 +29,6 @@ StaticObstacles::StaticObstacles(btDiscreteDynamicsWorld& world, const Scene& sc
   };
   for (std::size_t i = 0; i < scene.obstacles.size(); ++i, ++component) {
     const ObstacleSpec& o = scene.obstacles[i];
-    names_.push_back("obstacle" + std::to_string(i + 1));
     switch (o.shape) {
       case ObstacleShape::plane: plane(o.point_um, o.normal); break;
       case ObstacleShape::box:
@@ -62,7 +61,6 @@ StaticObstacles::StaticObstacles(btDiscreteDynamicsWorld& world, const Scene& sc
     }
   }
   if (scene.info.walls) {
-    names_.push_back("walls");
     for (int axis = 0; axis < 3; ++axis) {
       plane(scene.info.domain_min_um, Vec3::Unit(axis));
       plane(scene.info.domain_max_um, -Vec3::Unit(axis));

@@ -30,15 +30,11 @@ class StaticObstacles {
   StaticObstacles(const StaticObstacles&) = delete;
   StaticObstacles& operator=(const StaticObstacles&) = delete;
 
-  /// "obstacle<i>" (1-based, file order) or "walls".
-  const std::vector<std::string>& names() const { return names_; }
-
  private:
   void add(const btCollisionShape& shape, const btTransform& pose, int component);
 
   btDiscreteDynamicsWorld& world_;
   int group_, mask_;
-  std::vector<std::string> names_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btTriangleMesh>> meshes_;
   std::vector<std::unique_ptr<BulletFile>> files_;

@@ -1,8 +1,7 @@
 filosim_add_module(sim
-  SOURCES bisector_contacts.cpp contact_reduction.cpp contact_rows.cpp mechanical_model.cpp motion_guard.cpp
-          persisting_contacts.cpp
-          relaxation.cpp root_attachment.cpp simulation.cpp
-          step_record.cpp tip_force_schedule.cpp trajectory.cpp
+  SOURCES contact_rows.cpp mechanical_model.cpp motion_guard.cpp relaxation.cpp
+          root_attachment.cpp simulation.cpp step_record.cpp tip_force_schedule.cpp
+          trajectory.cpp
   PUBLIC_DEPS filosim::mechanics filosim::collision filosim::geometry filosim::scene
               filosim::common
   PRIVATE_DEPS ext::tbb)

@@ -20,9 +20,11 @@ void add_side(const ContactSide& side, double sign, const Vec3& normal,
 
 void append_contact_rows(const std::vector<Contact>& contacts, const MechanicalModel& model,
                          double contact_distance_um, std::vector<ConstraintRow>& rows) {
-  for (const Contact& c : contacts) {
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const Contact& c = contacts[i];
     ConstraintRow row;
     row.kind = ConstraintKind::contact;
+    row.source = static_cast<int>(i);
     row.free_violation = c.gap_um - contact_distance_um;
     row.residual_scale = 1.0;
     row.key = {static_cast<std::uint64_t>(c.a.component), static_cast<std::uint64_t>(c.a.primitive),

@@ -1,9 +1,9 @@
 #pragma once
-// Contact records as Signorini rows (docs/architecture.md, "Contacts"): for a contact between
-// points p_a and p_b with normal n from a to b, δ = n·(p_b − p_a) − (r_a + r_b) − contact_distance,
-// so the row's entries are +n·w on b's nodes and −n·w on a's (translational DoFs; a driven core
-// node or an obstacle contributes nothing). The stepper has put contacts between two body
-// surfaces along the bisector of their outward normals before (bisector_contacts.h says why).
+// Contact records (collision/contact.h, the step's set: collision/contact_set.h) as Signorini
+// rows (docs/architecture.md, "Contacts"): for a contact between points p_a and p_b with normal
+// n from a to b, δ = n·(p_b − p_a) − (r_a + r_b) − contact_distance, so the row's entries are
+// +n·w on b's nodes and −n·w on a's (translational DoFs; a driven core node or an obstacle
+// contributes nothing). Row k of those appended has source k: its record's index.
 #include <vector>
 
 #include "collision/contact.h"

@@ -47,4 +47,8 @@ Eigen::Index MechanicalModel::dof_of(int id, int node) const {
   return -1;
 }
 
+const Mat3X& MechanicalModel::positions(int id) const {
+  return id < body_count() ? body(id).positions() : chain(id - body_count()).positions();
+}
+
 }  // namespace filosim

@@ -1,8 +1,7 @@
 #pragma once
 // The mechanical components of a scene: one TetBody per cell (driven by its core), one
-// BeamChain per filopodium. Component ids are those of the proximity layer
-// (collision/scene_proximity.h): bodies by cell index, then filopodia; ids beyond are static
-// obstacles, which have no DoFs.
+// BeamChain per filopodium, by the component ids of geometry/component_index.h (ids beyond the
+// filopodia are static parts, which have no DoFs).
 #include <memory>
 #include <span>
 #include <vector>
@@ -29,16 +28,15 @@ class MechanicalModel {
   }
   BeamChain& chain(int f) { return *chains_[static_cast<std::size_t>(f)]; }
   const BeamChain& chain(int f) const { return *chains_[static_cast<std::size_t>(f)]; }
-  int chain_component(int f) const { return body_count() + f; }
 
   /// Bodies then chains, indexed by component id.
   std::span<Component* const> components() const { return components_; }
 
   /// The first of node `node`'s velocity DoFs in component `id`: 3 per free body node (−1 for
-  /// a driven core node), 6 per chain node; −1 for obstacles.
+  /// a driven core node), 6 per chain node, the translational ones first; −1 for static parts.
   Eigen::Index dof_of(int id, int node) const;
-  /// Translational DoFs of a node start at dof_of(); a chain node's angular ones follow.
-  bool is_obstacle(int id) const { return id >= static_cast<int>(components_.size()); }
+  /// The node positions of a body or chain [µm].
+  const Mat3X& positions(int id) const;
 
  private:
   std::vector<std::unique_ptr<TetBody>> bodies_;

@@ -6,19 +6,11 @@
 #include "common/error.h"
 
 namespace filosim {
-namespace {
-
-const Mat3X& positions_of(const MechanicalModel& model, int id) {
-  return id < model.body_count() ? model.body(id).positions()
-                                 : model.chain(id - model.body_count()).positions();
-}
-
-}  // namespace
 
 void MotionGuard::remember(const MechanicalModel& model) {
   const int n = model.body_count() + model.chain_count();
   start_.resize(static_cast<std::size_t>(n));
-  for (int id = 0; id < n; ++id) start_[static_cast<std::size_t>(id)] = positions_of(model, id);
+  for (int id = 0; id < n; ++id) start_[static_cast<std::size_t>(id)] = model.positions(id);
 }
 
 void MotionGuard::check(const MechanicalModel& model, long step, double bound_um,
@@ -29,7 +21,7 @@ void MotionGuard::check(const MechanicalModel& model, long step, double bound_um
   int farthest_id = -1;
   Eigen::Index farthest_node = -1;
   for (int id = 0; id < static_cast<int>(start_.size()); ++id) {
-    const Mat3X& now = positions_of(model, id);
+    const Mat3X& now = model.positions(id);
     const Mat3X& before = start_[static_cast<std::size_t>(id)];
     for (Eigen::Index i = 0; i < now.cols(); ++i) {
       if (!now.col(i).allFinite()) {

@@ -6,7 +6,7 @@
 
 #include <tbb/task_group.h>
 
-#include "collision/proximity_layer.h"
+#include "collision/contact_set.h"
 #include "collision/scene_proximity.h"
 #include "common/error.h"
 #include "common/log.h"
@@ -16,12 +16,9 @@
 #include "mechanics/constraint_warm_start.h"
 #include "mechanics/lcp_problem.h"
 #include "mechanics/pgs.h"
-#include "sim/bisector_contacts.h"
-#include "sim/contact_reduction.h"
 #include "sim/contact_rows.h"
 #include "sim/mechanical_model.h"
 #include "sim/motion_guard.h"
-#include "sim/persisting_contacts.h"
 #include "sim/root_attachment.h"
 #include "sim/tip_force_schedule.h"
 #include "sim/trajectory.h"
@@ -33,20 +30,18 @@ struct Simulation::Impl {
 
   void drive();
   void free_motion();
-  void send_positions();
-  std::vector<Contact> detect_now();
-  void detect();
+  void hand_positions_to_detection();
   void respond();
   void finish_record();
-  std::string component_name(int id) const;
   std::string cells_of(const std::vector<int>& components) const;
 
   const Scene& scene;
   const Geometry& geometry;
+  ComponentIndex index;
   MechanicalModel model;
   std::vector<Trajectory> trajectories;
-  std::vector<TipForceSchedule> tip_forces;   // one per filopodium (tip_force_schedules)
-  std::unique_ptr<ProximityLayer> proximity;  // null without effects.collisions
+  std::vector<TipForceSchedule> tip_forces;  // one per filopodium (tip_force_schedules)
+  std::unique_ptr<ContactSet> contact_set;   // null without effects.collisions
   std::vector<RootAttachment> roots;
   ImpulseMemory memory;
   MotionGuard guard;
@@ -54,8 +49,7 @@ struct Simulation::Impl {
   long step = 0;
   StepRecord record;
   MechanicsTotals totals;
-  std::vector<Contact> contacts;
-  std::vector<Contact> held;  // found at the start of the step (persisting_contacts.h)
+  std::vector<Contact> contacts;  // the step's, at the free positions (collision/contact_set.h)
   std::vector<ConstraintRow> rows;
   VecX impulse, violation_after;
   double seconds_dynamics = 0, seconds_detection = 0, seconds_response = 0;
@@ -63,14 +57,18 @@ struct Simulation::Impl {
 };
 
 Simulation::Impl::Impl(const Scene& s, const Geometry& g)
-    : scene(s), geometry(g), model(s, g), proximity(make_scene_proximity(s, g)) {
+    : scene(s), geometry(g), index(s, g), model(s, g) {
+  if (auto layer = make_scene_proximity(s, g)) {
+    contact_set = std::make_unique<ContactSet>(std::move(layer));
+  }
   for (std::size_t c = 0; c < g.cells.size(); ++c) {
     trajectories.emplace_back(g.cells[c].rest_centroid_um, s.cells[c].trajectory.waypoints);
   }
   for (std::size_t f = 0; f < g.filopodia.size(); ++f) {
     const FilopodiumGeometry& fil = g.filopodia[f];
-    roots.emplace_back(g.cells[static_cast<std::size_t>(fil.cell - 1)], fil, fil.cell - 1,
-                       model.chain_component(static_cast<int>(f)));
+    const int id = index.filopodium(static_cast<int>(f));
+    roots.emplace_back(g.cells[static_cast<std::size_t>(index.cell_of(id))], fil,
+                       index.body(index.cell_of(id)), id);
   }
   tip_forces = tip_force_schedules(s, g);
   pgs.tolerance = s.solver.tolerance;
@@ -100,36 +98,16 @@ void Simulation::Impl::free_motion() {
   for (std::size_t i = 0; i < status.size(); ++i) {
     if (status[i] != StepStatus::ok) {
       throw NumericalError("step " + std::to_string(step) + ", free motion of " +
-                           component_name(static_cast<int>(i)) + ": " + to_string(status[i]));
+                           index.name(static_cast<int>(i)) + ": " + to_string(status[i]));
     }
   }
 }
 
 // The proximity layer keeps its own copy of the positions.
-void Simulation::Impl::send_positions() {
-  for (int c = 0; c < model.body_count(); ++c) {
-    proximity->set_positions(body_component(c), model.body(c).positions());
+void Simulation::Impl::hand_positions_to_detection() {
+  for (int id = 0; id < index.movable(); ++id) {
+    contact_set->layer().set_positions(id, model.positions(id));
   }
-  for (int f = 0; f < model.chain_count(); ++f) {
-    proximity->set_positions(model.chain_component(f), model.chain(f).positions());
-  }
-}
-
-// The contacts at the model's current positions.
-std::vector<Contact> Simulation::Impl::detect_now() {
-  send_positions();
-  return proximity->detect();
-}
-
-void Simulation::Impl::detect() {
-  contacts.clear();
-  if (!proximity) return;
-  contacts = detect_now();
-  record.epa_contacts = static_cast<int>(
-      std::count_if(contacts.begin(), contacts.end(), [](const Contact& c) { return c.used_epa; }));
-  add_persisting_contacts(held, model, contacts);
-  put_body_pairs_along_bisector(contacts, model);
-  keep_nearest_triangle_pairs(contacts);
 }
 
 void Simulation::Impl::respond() {
@@ -142,6 +120,8 @@ void Simulation::Impl::respond() {
   record.equality_rows = static_cast<int>(rows.size());
   append_contact_rows(contacts, model, scene.solver.contact_distance_um, rows);
   record.contacts = static_cast<int>(rows.size()) - record.equality_rows;
+  record.epa_contacts = static_cast<int>(
+      std::count_if(contacts.begin(), contacts.end(), [](const Contact& c) { return c.used_epa; }));
   impulse.resize(0);
   violation_after.resize(0);
   if (rows.empty()) return;
@@ -169,8 +149,9 @@ void Simulation::Impl::respond() {
     // its contact record: a body driven into a wall is named, not just "static obstacles".
     std::vector<int> involved = components_of(rows, result.involved_rows);
     for (Eigen::Index r : result.involved_rows) {
-      if (r < record.equality_rows) continue;
-      const Contact& c = contacts[static_cast<std::size_t>(r - record.equality_rows)];
+      const int source = rows[static_cast<std::size_t>(r)].source;
+      if (source < 0) continue;
+      const Contact& c = contacts[static_cast<std::size_t>(source)];
       involved.push_back(c.a.component);
       involved.push_back(c.b.component);
     }
@@ -222,29 +203,10 @@ void Simulation::Impl::finish_record() {
   }
 }
 
-std::string Simulation::Impl::component_name(int id) const {
-  const int cells = model.body_count();
-  if (id < cells)
-    return "cell" + std::to_string(geometry.cells[static_cast<std::size_t>(id)].label);
-  if (id < cells + model.chain_count()) {
-    const FilopodiumGeometry& f = geometry.filopodia[static_cast<std::size_t>(id - cells)];
-    return "cell" + std::to_string(f.cell) + ".fil" + std::to_string(f.label);
-  }
-  const int obstacle = id - cells - model.chain_count();
-  if (obstacle < static_cast<int>(scene.obstacles.size())) {
-    return "obstacle" + std::to_string(obstacle + 1);
-  }
-  return "walls";
-}
-
 std::string Simulation::Impl::cells_of(const std::vector<int>& components) const {
   std::vector<int> cells;
   for (int id : components) {
-    int cell = -1;
-    if (id < model.body_count())
-      cell = id;
-    else if (id < model.body_count() + model.chain_count())
-      cell = geometry.filopodia[static_cast<std::size_t>(id - model.body_count())].cell - 1;
+    const int cell = index.cell_of(id);
     if (cell >= 0 && std::find(cells.begin(), cells.end(), cell) == cells.end())
       cells.push_back(cell);
   }
@@ -273,17 +235,17 @@ const StepRecord& Simulation::step() {
   s.record.time_s = s.step * s.scene.info.time_step_s;
   s.drive();
   s.guard.remember(s.model);
-  // The contacts at the step's start are found beside the free motion: the proximity layer
-  // works on its own copy of the start positions, so the two share no state, and the second
-  // core has work while a body's free motion runs alone. Its time is its own (detection).
-  double detection_ms = 0.0;
+  // The pairs at the step's start are found beside the free motion: the proximity layer works
+  // on its own copy of the start positions, so the two share no state, and the second core has
+  // work while a body's free motion runs alone. Its time is its own (detection).
+  double hold_ms = 0.0;
   tbb::task_group beside;
-  if (s.proximity) {
-    s.send_positions();
-    beside.run([&s, &detection_ms] {
+  if (s.contact_set) {
+    s.hand_positions_to_detection();
+    beside.run([&s, &hold_ms] {
       Stopwatch own;
-      s.held = s.proximity->detect();
-      detection_ms = 1e3 * own.seconds();
+      s.contact_set->hold();
+      hold_ms = 1e3 * own.seconds();
     });
   }
   Stopwatch clock;
@@ -296,13 +258,17 @@ const StepRecord& Simulation::step() {
   s.record.ms_dynamics = 1e3 * clock.seconds();
   beside.wait();
   clock.restart();
-  s.detect();
-  s.record.ms_detection = detection_ms + 1e3 * clock.seconds();
+  s.contacts.clear();
+  if (s.contact_set) {
+    s.hand_positions_to_detection();
+    s.contacts = s.contact_set->measure();
+  }
+  s.record.ms_detection = hold_ms + 1e3 * clock.seconds();
   clock.restart();
   s.respond();
   s.record.ms_response = 1e3 * clock.seconds();
   s.guard.check(s.model, s.step, s.scene.solver.max_step_motion_um,
-                [&s](int id) { return s.component_name(id); });
+                [&s](int id) { return s.index.name(id); });
   s.seconds_dynamics += s.record.ms_dynamics / 1e3;
   s.seconds_detection += s.record.ms_detection / 1e3;
   s.seconds_response += s.record.ms_response / 1e3;
@@ -336,14 +302,15 @@ std::vector<PairContacts> Simulation::contact_pairs() const {
   const Impl& s = *impl_;
   std::map<std::pair<int, int>, PairContacts> pairs;
   const double h = s.scene.info.time_step_s;
-  for (std::size_t i = 0; i < s.contacts.size(); ++i) {
-    const Contact& c = s.contacts[i];
-    const auto row = static_cast<Eigen::Index>(s.rows.size() - s.contacts.size() + i);
+  for (std::size_t r = 0; r < s.rows.size(); ++r) {
+    if (s.rows[r].source < 0) continue;
+    const Contact& c = s.contacts[static_cast<std::size_t>(s.rows[r].source)];
+    const auto row = static_cast<Eigen::Index>(r);
     PairContacts& p = pairs[{c.a.component, c.b.component}];
     if (p.rows == 0) {
       p.pair_class = to_string(c.pair_class);
-      p.a = s.component_name(c.a.component);
-      p.b = s.component_name(c.b.component);
+      p.a = s.index.name(c.a.component);
+      p.b = s.index.name(c.b.component);
       p.min_gap_um = INFINITY;
     }
     ++p.rows;
@@ -378,7 +345,7 @@ VecX Simulation::von_mises_stress(int cell_index) const {
   return impl_->model.body(cell_index).von_mises_stress();
 }
 
-bool Simulation::has_detection() const { return impl_->proximity != nullptr; }
+bool Simulation::has_detection() const { return impl_->contact_set != nullptr; }
 bool Simulation::has_response() const { return !impl_->roots.empty() || has_detection(); }
 
 double Simulation::seconds(const char* stage) const {

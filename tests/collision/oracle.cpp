@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace filosim::oracle {
 namespace {
@@ -88,6 +89,45 @@ Closest triangle_triangle(const Triangle& a, const Triangle& b) {
     keep_closer(swap_sides(segment_triangle(b[i], b[(i + 1) % 3], a)), &best);
   }
   return best;
+}
+
+AlongDirection gap_along(const Triangle& a, const Triangle& b, const Vec3& n) {
+  // Coordinates (u, w) in the plane normal to n, and the height along n.
+  const Vec3 u = n.unitOrthogonal(), w = n.cross(u);
+  using P2 = Eigen::Vector2d;
+  const auto flat = [&](const Vec3& x) { return P2(u.dot(x), w.dot(x)); };
+  // Height of triangle t along n over the plane point q (t's plane must not contain n).
+  const auto height = [&](const Triangle& t, const P2& q) {
+    const P2 t0 = flat(t[0]), t1 = flat(t[1]), t2 = flat(t[2]);
+    Eigen::Matrix2d m;
+    m << t1 - t0, t2 - t0;
+    const P2 st = m.colPivHouseholderQr().solve(q - t0);
+    return n.dot(t[0]) + st[0] * n.dot(t[1] - t[0]) + st[1] * n.dot(t[2] - t[0]);
+  };
+  std::vector<P2> poly = {flat(a[0]), flat(a[1]), flat(a[2])};
+  std::array<P2, 3> clip = {flat(b[0]), flat(b[1]), flat(b[2])};
+  // Counter-clockwise clip polygon.
+  const auto cross2 = [](const P2& x, const P2& y) { return x[0] * y[1] - x[1] * y[0]; };
+  if (cross2(clip[1] - clip[0], clip[2] - clip[0]) < 0) std::swap(clip[1], clip[2]);
+  for (int e = 0; e < 3 && !poly.empty(); ++e) {
+    const P2 p0 = clip[static_cast<std::size_t>(e)],
+             p1 = clip[static_cast<std::size_t>((e + 1) % 3)];
+    const auto side = [&](const P2& x) { return cross2(p1 - p0, x - p0); };
+    std::vector<P2> next;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const P2 x = poly[i], y = poly[(i + 1) % poly.size()];
+      const double sx = side(x), sy = side(y);
+      if (sx >= 0) next.push_back(x);
+      if ((sx >= 0) != (sy >= 0)) next.push_back(x + sx / (sx - sy) * (y - x));
+    }
+    poly = std::move(next);
+  }
+  AlongDirection out;
+  if (poly.empty()) return out;
+  out.found = true;
+  out.gap = INFINITY;
+  for (const P2& q : poly) out.gap = std::min(out.gap, height(b, q) - height(a, q));
+  return out;
 }
 
 }  // namespace filosim::oracle

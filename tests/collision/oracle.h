@@ -22,4 +22,15 @@ Closest segment_segment(const Vec3& a0, const Vec3& a1, const Vec3& b0, const Ve
 Closest segment_triangle(const Vec3& a0, const Vec3& a1, const Triangle& t);
 Closest triangle_triangle(const Triangle& a, const Triangle& b);
 
+/// The gap between two triangles along the unit direction n (contact.h, two body surfaces):
+/// min n·(y − x) over x ∈ a, y ∈ b with y − x parallel to n, by clipping the two triangles'
+/// projections onto the plane normal to n against each other (Sutherland–Hodgman) and taking
+/// the smallest height difference at the overlap's corners, where the affine difference is
+/// least. `found` is false when the projections do not overlap.
+struct AlongDirection {
+  bool found = false;
+  double gap = 0.0;
+};
+AlongDirection gap_along(const Triangle& a, const Triangle& b, const Vec3& n);
+
 }  // namespace filosim::oracle

@@ -71,12 +71,12 @@ TEST(Degenerate, TouchingAtAVertexAndZeroGaps) {
   // b's vertex on a's vertex, b above and facing down (its normal −z-ish, towards a).
   const TriangleVertices b{Vec3(0, 0, 0), Vec3(-1, -0.5, 1), Vec3(-0.5, 1, 1)};
   ASSERT_LT(outward_normal(b).z(), 0.0);
-  const PairGeometry g = triangle_pair(a, b);
+  const PairGeometry g = triangle_pair(a, b, 0.3).value();
   EXPECT_NEAR(gap(g, 0.0), 0.0, 1e-15);
   EXPECT_GT(g.normal.dot(outward_normal(a)), 0.0);
   EXPECT_LT(g.normal.dot(outward_normal(b)), 0.0);
   // b's vertex on a's face interior.
-  const PairGeometry h = triangle_pair(a, translated(b, Vec3(0.25, 0.25, 0)));
+  const PairGeometry h = triangle_pair(a, translated(b, Vec3(0.25, 0.25, 0)), 0.3).value();
   EXPECT_NEAR(gap(h, 0.0), 0.0, 1e-15);
   EXPECT_NEAR(h.weights_a.sum(), 1.0, 1e-15);
   // A capsule resting on a face at exactly zero gap, through GJK.
@@ -94,7 +94,7 @@ TEST(Degenerate, IntersectingTrianglesSeparateByTheirDepthAlongN) {
   const TriangleVertices b{Vec3(0.2, 0.3, -0.1), Vec3(0.2, 1.3, 0.6), Vec3(1.1, 0.3, 0.9)};
   ASSERT_LT(outward_normal(b).z(), 0.0);
   ASSERT_EQ(oracle::triangle_triangle(a, b).distance, 0.0);
-  const PairGeometry g = triangle_pair(a, b);
+  const PairGeometry g = triangle_pair(a, b, 0.3).value();
   const double depth = -gap(g, 0.0);
   EXPECT_GT(depth, 0.0);
   EXPECT_GT(g.normal.dot(outward_normal(a)), 0.0);  // b goes out of a's body
@@ -106,16 +106,33 @@ TEST(Degenerate, IntersectingTrianglesSeparateByTheirDepthAlongN) {
   EXPECT_EQ(oracle::triangle_triangle(a, translated(b, (depth - 1e-6) * g.normal)).distance, 0.0);
 }
 
-TEST(Degenerate, TriangleBehindAFaceIsInside) {
+// A triangle of another body that has passed wholly below a face is pushed out along the
+// bisector by its depth along it; beside the face, where the two do not face each other along
+// the bisector, the pair is no contact at any distance.
+TEST(Degenerate, TriangleBehindAFaceIsPushedOutAlongTheBisector) {
   const TriangleVertices a{Vec3(-1, -1, 0), Vec3(2, -1, 0), Vec3(-1, 2, 0)};
-  // A facing-down triangle of another body that has passed wholly below a.
   const TriangleVertices b{Vec3(0, 0, -0.1), Vec3(0, 0.5, -0.2), Vec3(0.5, 0, -0.2)};
-  const PairGeometry g = triangle_pair(a, b);
-  EXPECT_NEAR(gap(g, 0.0), -0.1, 1e-14);
-  EXPECT_LT((g.normal - Vec3::UnitZ()).norm(), 1e-14);
-  // The same triangle beside a (below its plane but not under its face) is just apart.
-  const PairGeometry h = triangle_pair(a, translated(b, Vec3(2.0, 2.0, 0.0)));
-  EXPECT_GT(gap(h, 0.0), 0.0);
+  const PairGeometry g = triangle_pair(a, b, 0.3).value();
+  const Vec3 n = (outward_normal(a) - outward_normal(b)).normalized();
+  EXPECT_LT((g.normal - n).norm(), 1e-14);
+  const double depth = -gap(g, 0.0);
+  EXPECT_GT(depth, 0.1);
+  EXPECT_NEAR(oracle::triangle_triangle(a, translated(b, (depth + 1e-6) * n)).distance, 0.0, 2e-6);
+  EXPECT_GT(oracle::triangle_triangle(a, translated(b, (depth + 1e-6) * n)).distance, 0.0);
+  EXPECT_EQ(oracle::triangle_triangle(a, translated(b, (depth - 1e-6) * n)).distance, 0.0);
+  EXPECT_FALSE(triangle_pair(a, translated(b, Vec3(2.0, 2.0, 0.0)), INFINITY));
+}
+
+// Faces parallel and alike have no bisector: they are measured by their closest points as
+// disjoint primitives are (contact.h), so one stacked behind the other is inside its body.
+TEST(Degenerate, ParallelFacesAlikeKeepTheirClosestPoints) {
+  const TriangleVertices a{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  const PairGeometry above = triangle_pair(a, translated(a, Vec3(0.1, 0.1, 0.2)), 0.3).value();
+  EXPECT_NEAR(gap(above, 0.0), -0.2, 1e-14);  // a lies behind the upper face
+  EXPECT_LT((above.normal + Vec3::UnitZ()).norm(), 1e-12);
+  const PairGeometry beside = triangle_pair(a, translated(a, Vec3(1.1, 0, 0.05)), 0.3).value();
+  EXPECT_NEAR(gap(beside, 0.0), std::hypot(0.1, 0.05), 1e-14);
+  EXPECT_FALSE(triangle_pair(a, translated(a, Vec3(0, 0, 0.5)), 0.3));  // beyond the alarm
 }
 
 // A capsule of another cell inside a body, near its surface, and crossing it.

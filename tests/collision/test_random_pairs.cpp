@@ -1,8 +1,9 @@
 // The layer against the brute-force oracle over ALL primitive pairs, on random configurations of
 // a body pair, a body and a filopodium, and two filopodia: every pair the oracle puts within the
 // alarm distance is found and nothing else, gaps agree to 1e-9 µm (exact routines) or 1e-6 µm
-// (GJK), normals to 1e-6. The configurations are separated by a plane, so no surface is inside
-// another and the oracle's unsigned distances are the signed gaps.
+// (GJK), normals to 1e-6 (two body surfaces: their own rule, along the bisector). The
+// configurations are separated by a plane, so no surface is inside another and the oracle's
+// unsigned distances are the signed gaps.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -106,9 +107,15 @@ Mat3X random_walk(RandomStream& r, const Vec3& start, Vec3 direction, int segmen
   return x;
 }
 
+Vec3 outward(const oracle::Triangle& t) { return (t[1] - t[0]).cross(t[2] - t[0]).normalized(); }
+
+// Two body surfaces follow their own rule (contact.h): along the bisector of the outward
+// normals, the gap between the facing points, which the oracle finds by clipping the triangles'
+// projections; pairs within the alarm distance that do not face each other are no contact.
 TEST(RandomPairs, BodyPairMatchesOracle) {
   RandomStream r = RandomStream(601).child("body-pair");
   Agreement agreement;
+  int not_facing = 0;
   for (int trial = 0; trial < 8; ++trial) {
     const auto radii = [&] { return Vec3(r.uniform(2, 4), r.uniform(2, 4), r.uniform(2, 4)); };
     const test::TestBody a =
@@ -122,16 +129,55 @@ TEST(RandomPairs, BodyPairMatchesOracle) {
     const int ia = layer.add_body(1, a.surface, a.positions);
     const int ib = layer.add_body(2, b.surface, b.positions);
     std::map<PairKey, Expected> expected;
+    std::map<PairKey, bool> borderline;  // within rounding of the alarm, or of facing
     for (int ta = 0; ta < a.surface.triangles.cols(); ++ta) {
       for (int tb = 0; tb < b.surface.triangles.cols(); ++tb) {
-        add_expected(expected, {ia, ta, ib, tb},
-                     oracle::triangle_triangle(triangle(a, ta), triangle(b, tb)), 0.0);
+        const oracle::Triangle xa = triangle(a, ta), xb = triangle(b, tb);
+        const double distance = oracle::triangle_triangle(xa, xb).distance;
+        if (!(distance < kAlarm + 1e-6)) continue;
+        const PairKey key{ia, ta, ib, tb};
+        const Vec3 n = (outward(xa) - outward(xb)).normalized();
+        const oracle::AlongDirection along = oracle::gap_along(xa, xb, n);
+        if (distance > kAlarm - 1e-6) {
+          borderline[key] = true;
+        } else if (along.found) {
+          expected[key] = {along.gap, 1.0, n};
+        } else {
+          borderline[key] = true;  // no overlap, or one too thin for the clipping to see
+          ++not_facing;
+        }
       }
     }
-    compare(agreement, layer.detect(), expected, 1e-9);
+    std::map<PairKey, const Contact*> found;
+    for (const Contact& c : layer.detect()) {
+      found[{c.a.component, c.a.primitive, c.b.component, c.b.primitive}] = &c;
+    }
+    for (const auto& [key, e] : expected) {
+      const auto it = found.find(key);
+      if (it == found.end()) {
+        ADD_FAILURE() << "oracle pair (" << std::get<1>(key) << ", " << std::get<3>(key)
+                      << ") facing at gap " << e.gap << " not found";
+        continue;
+      }
+      const Contact& c = *it->second;
+      EXPECT_NEAR(c.gap_um, e.gap, 1e-9);
+      EXPECT_LT((c.normal - e.normal).norm(), 1e-12);
+      EXPECT_NEAR(c.gap_um, c.normal.dot(c.b.point_um - c.a.point_um), 1e-12);
+      // The facing points lie on one line along n.
+      EXPECT_LT((c.b.point_um - c.a.point_um - c.gap_um * c.normal).norm(), 1e-9);
+      agreement.worst_gap = std::max(agreement.worst_gap, std::abs(c.gap_um - e.gap));
+      agreement.worst_normal = std::max(agreement.worst_normal, (c.normal - e.normal).norm());
+      ++agreement.compared;
+      found.erase(it);
+    }
+    for (const auto& [key, c] : found) {
+      EXPECT_TRUE(borderline.count(key)) << "extra contact (" << std::get<1>(key) << ", "
+                                         << std::get<3>(key) << ") at gap " << c->gap_um;
+    }
     EXPECT_EQ(layer.stats().last.epa_calls, 0);
   }
   agreement.report("body pair (exact)");
+  std::printf("body pair: %d pairs within the alarm distance that do not face\n", not_facing);
   EXPECT_GT(agreement.compared, 100);
 }
 

@@ -83,11 +83,13 @@ TEST(SceneProximity, ComponentIdsAndObstaclesOnlyWithTheirClass) {
   auto layer = make_scene_proximity(s.scene, s.geometry);
   ASSERT_NE(layer, nullptr);
   ASSERT_EQ(layer->component_count(), 4);
+  const ComponentIndex index(s.scene, s.geometry);
   for (int i = 0; i < 2; ++i) {
-    EXPECT_EQ(layer->kind(body_component(i)), ComponentKind::body);
-    EXPECT_EQ(layer->cell(body_component(i)), i + 1);
-    EXPECT_EQ(layer->kind(chain_component(s.geometry, i)), ComponentKind::chain);
-    EXPECT_EQ(layer->cell(chain_component(s.geometry, i)), i + 1);
+    EXPECT_EQ(layer->kind(index.body(i)), ComponentKind::body);
+    EXPECT_EQ(layer->cell(index.body(i)), i + 1);
+    EXPECT_EQ(layer->kind(index.filopodium(i)), ComponentKind::chain);
+    EXPECT_EQ(layer->cell(index.filopodium(i)), i + 1);
+    EXPECT_EQ(index.cell_of(index.filopodium(i)), i);
   }
   // Rooted: the root segments report nothing against their own bodies; the next segments are
   // within the alarm distance of the body but apart.

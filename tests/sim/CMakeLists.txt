@@ -2,7 +2,6 @@ set(FILOSIM_SIM_TEST_SUPPORT sim_fixtures.cpp surface_audit.cpp)
 
 filosim_add_test_suite(sim
   SOURCES ${FILOSIM_SIM_TEST_SUPPORT}
-          test_contact_sets.cpp
           test_drivers.cpp
           test_core_trajectory.cpp
           test_filopodium_contact.cpp

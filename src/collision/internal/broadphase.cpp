@@ -11,7 +11,7 @@ namespace {
 // Leaf pairs of collideTT(tree of a, tree of b): the first leaf is always from a's tree.
 class LeafPairs : public btDbvt::ICollide {
  public:
-  LeafPairs(std::vector<Candidate>& out, Candidate pair) : out_(out), pair_(pair) {}
+  LeafPairs(std::vector<PrimitivePair>& out, PrimitivePair pair) : out_(out), pair_(pair) {}
 
   /// Within one chain: neighbouring segments are no pair.
   void filter_neighbours(const CapsuleChain* chain) { neighbours_ = chain; }
@@ -30,23 +30,23 @@ class LeafPairs : public btDbvt::ICollide {
     if (root_ && (chain_is_a_ ? root_->root_filtered(pa, pb) : root_->root_filtered(pb, pa))) {
       return;
     }
-    Candidate c = pair_;
+    PrimitivePair c = pair_;
     c.primitive_a = pa;
     c.primitive_b = pb;
     out_.push_back(c);
   }
 
  private:
-  std::vector<Candidate>& out_;
-  Candidate pair_;
+  std::vector<PrimitivePair>& out_;
+  PrimitivePair pair_;
   const CapsuleChain* neighbours_ = nullptr;
   const CapsuleChain* root_ = nullptr;
   bool chain_is_a_ = false;
 };
 
 // Leaves of `tree` whose box reaches within `reach` of the plane (boxes are grown already).
-void plane_candidates(const PrimitiveTree& tree, const Plane& plane, double reach, Candidate pair,
-                      std::vector<Candidate>& out) {
+void plane_candidates(const PrimitiveTree& tree, const Plane& plane, double reach,
+                      PrimitivePair pair, std::vector<PrimitivePair>& out) {
   if (tree.empty()) return;
   std::vector<const btDbvtNode*> stack{tree.root()};
   const Vec3 abs_normal = plane.normal.cwiseAbs();
@@ -67,10 +67,10 @@ void plane_candidates(const PrimitiveTree& tree, const Plane& plane, double reac
 }
 
 void component_pair(ComponentList& comps, int a, int b, PairClass cls, double half_alarm_um,
-                    btDbvt& scratch, std::vector<Candidate>& out) {
+                    btDbvt& scratch, std::vector<PrimitivePair>& out) {
   ProximityComponent& x = comps[a];
   ProximityComponent& y = comps[b];
-  const Candidate pair{a, -1, b, -1, cls};
+  const PrimitivePair pair{a, -1, b, -1, cls};
   if (!x.tree.empty() && !y.tree.empty()) {
     LeafPairs leaves(out, pair);
     if (cls == PairClass::self && x.kind == ComponentKind::chain && x.chain->root_body() == b) {
@@ -85,7 +85,7 @@ void component_pair(ComponentList& comps, int a, int b, PairClass cls, double ha
     const auto& planes = y.obstacle->planes();
     const int first_plane = static_cast<int>(y.obstacle->pieces().size());
     for (std::size_t p = 0; p < planes.size(); ++p) {
-      Candidate plane_pair = pair;
+      PrimitivePair plane_pair = pair;
       plane_pair.primitive_b = first_plane + static_cast<int>(p);
       plane_candidates(x.tree, planes[p], half_alarm_um, plane_pair, out);
     }
@@ -133,14 +133,14 @@ std::vector<std::pair<int, int>> overlapping_components(const ComponentList& com
 }  // namespace
 
 void find_candidates(ComponentList& comps, const CollisionClasses& classes, double half_alarm_um,
-                     btDbvt& scratch, std::vector<Candidate>& out) {
+                     btDbvt& scratch, std::vector<PrimitivePair>& out) {
   out.clear();
   const int n = static_cast<int>(comps.size());
   if (classes.self) {
     for (int i = 0; i < n; ++i) {
       ProximityComponent& x = comps[i];
       if (!x.active || x.kind != ComponentKind::chain || x.tree.empty()) continue;
-      LeafPairs leaves(out, Candidate{i, -1, i, -1, PairClass::self});
+      LeafPairs leaves(out, PrimitivePair{i, -1, i, -1, PairClass::self});
       leaves.filter_neighbours(x.chain.get());
       scratch.collideTTpersistentStack(x.tree.root(), x.tree.root(), leaves);
     }

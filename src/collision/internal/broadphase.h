@@ -9,19 +9,10 @@
 
 namespace filosim {
 
-/// A primitive pair whose grown boxes overlap. a < b by component id, except that an obstacle
-/// is always b; within one chain, a's segment comes first.
-struct Candidate {
-  int component_a = -1;
-  int primitive_a = -1;
-  int component_b = -1;
-  int primitive_b = -1;
-  PairClass pair_class = PairClass::body_body;
-};
-
-/// Every candidate, into `out` (cleared first). half_alarm_um: the growth of the leaf boxes;
-/// scratch: any btDbvt, whose traversal stack is reused from call to call.
+/// Every primitive pair whose grown boxes overlap (the candidates), into `out` (cleared first).
+/// half_alarm_um: the growth of the leaf boxes; scratch: any btDbvt, whose traversal stack is
+/// reused from call to call.
 void find_candidates(ComponentList& components, const CollisionClasses& classes,
-                     double half_alarm_um, btDbvt& scratch, std::vector<Candidate>& out);
+                     double half_alarm_um, btDbvt& scratch, std::vector<PrimitivePair>& out);
 
 }  // namespace filosim

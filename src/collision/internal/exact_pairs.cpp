@@ -23,21 +23,30 @@ double max_edge(const TriangleVertices& t) {
   return std::max({(t[1] - t[0]).norm(), (t[2] - t[1]).norm(), (t[0] - t[2]).norm()});
 }
 
-// Intersecting or touching triangles: the apart direction from both outward normals and the
-// depth along it (contact.h).
-PairGeometry intersecting_triangles(const TriangleVertices& a, const TriangleVertices& b,
-                                    const PairGeometry& touching) {
-  const Vec3 na = outward_normal(a), nb = outward_normal(b);
-  const Vec3 m = na - nb;
-  PairGeometry g = touching;
-  g.normal = m.norm() > 1e-9 ? Vec3(m.normalized()) : na;
-  if (!(g.normal.squaredNorm() > 0.0)) return g;  // degenerate triangles: keep the closest
-  const DirectionalDepth d = directional_depth(a, b, g.normal);
-  if (!d.found || !(d.depth > 0.0)) return g;
-  g.weights_a = d.weights_a;
-  g.weights_b = d.weights_b;
-  g.point_a = d.point_a;
-  g.point_b = d.point_b;
+// Outward normals whose difference is shorter than this are alike: it has no reliable
+// direction.
+constexpr double kAlike = 1e-6;
+
+// Closest points as for disjoint primitives (contact.h), for two triangles whose outward normals
+// are alike and so have no bisector.
+PairGeometry closest_pair(const TriangleVertices& a, const TriangleVertices& b,
+                          const TriangleTriangleClosest& c) {
+  PairGeometry g;
+  g.weights_a = c.barycentric_a;
+  g.weights_b = c.barycentric_b;
+  g.point_a = interpolate(a, c.barycentric_a);
+  g.point_b = interpolate(b, c.barycentric_b);
+  const Vec3 d = g.point_b - g.point_a;
+  const double dist = d.norm();
+  if (!(dist > kTouching * std::max(max_edge(a), max_edge(b)))) {
+    const Vec3 na = outward_normal(a);
+    g.normal = na.squaredNorm() > 0.0 ? na : outward_normal(b);
+    if (!(g.normal.squaredNorm() > 0.0)) g.normal = Vec3::UnitZ();  // both degenerate
+    return g;
+  }
+  const bool inside = directly_behind(g.point_b, g.point_a, outward_normal(a), kLateral) ||
+                      directly_behind(g.point_a, g.point_b, outward_normal(b), kLateral);
+  g.normal = (inside ? -d : d) / dist;
   return g;
 }
 
@@ -82,21 +91,20 @@ bool nearer_another_side(const MeshFace& face, const Vec3& point, double depth) 
 
 }  // namespace
 
-PairGeometry triangle_pair(const TriangleVertices& a, const TriangleVertices& b) {
+std::optional<PairGeometry> triangle_pair(const TriangleVertices& a, const TriangleVertices& b,
+                                          double alarm_um) {
   const auto c = closest_triangle_triangle(a[0], a[1], a[2], b[0], b[1], b[2]);
+  if (!(c.distance < alarm_um)) return std::nullopt;
+  const Vec3 m = outward_normal(a) - outward_normal(b);
+  if (!(m.norm() > kAlike)) return closest_pair(a, b, c);
   PairGeometry g;
-  g.weights_a = c.barycentric_a;
-  g.weights_b = c.barycentric_b;
-  g.point_a = interpolate(a, c.barycentric_a);
-  g.point_b = interpolate(b, c.barycentric_b);
-  const Vec3 d = g.point_b - g.point_a;
-  const double dist = d.norm();
-  if (!(dist > kTouching * std::max(max_edge(a), max_edge(b)))) {
-    return intersecting_triangles(a, b, g);
-  }
-  const bool inside = directly_behind(g.point_b, g.point_a, outward_normal(a), kLateral) ||
-                      directly_behind(g.point_a, g.point_b, outward_normal(b), kLateral);
-  g.normal = (inside ? -d : d) / dist;
+  g.normal = m.normalized();
+  const DirectionalDepth d = directional_depth(a, b, g.normal);
+  if (!d.found) return std::nullopt;
+  g.weights_a = d.weights_a;
+  g.weights_b = d.weights_b;
+  g.point_a = d.point_a;
+  g.point_b = d.point_b;
   return g;
 }
 

@@ -10,9 +10,11 @@
 
 namespace filosim {
 
-/// Closest points, or for intersecting triangles the directional penetration along the
-/// outward normals (contact.h). Weights are barycentric.
-PairGeometry triangle_pair(const TriangleVertices& a, const TriangleVertices& b);
+/// Two body triangles by contact.h's rule for two surfaces: along the bisector of their outward
+/// normals, between their facing points. None when they are at least `alarm_um` apart (closest
+/// distance) or do not face each other along the bisector. Weights are barycentric.
+std::optional<PairGeometry> triangle_pair(const TriangleVertices& a, const TriangleVertices& b,
+                                          double alarm_um);
 
 /// A body triangle (3 points) or a capsule's axis (2 points, `radius_um` > 0) against one face
 /// of a mesh obstacle, a closed surface wound outwards (contact.h, "Mesh obstacles"). Where the

@@ -36,7 +36,7 @@ std::optional<PairGeometry> pair_geometry(const ProximityComponent& a, int pa,
   using K = ComponentKind;
   if (b.kind == K::obstacle) return against_obstacle(a, pa, *b.obstacle, pb, gjk, alarm_um);
   if (a.kind == K::body && b.kind == K::body) {
-    return triangle_pair(a.body->triangle(pa), b.body->triangle(pb));
+    return triangle_pair(a.body->triangle(pa), b.body->triangle(pb), alarm_um);
   }
   if (a.kind == K::chain && b.kind == K::chain) {
     return capsule_pair(a.chain->capsule(pa), b.chain->capsule(pb));
@@ -76,7 +76,7 @@ ContactSide side(const ProximityComponent& c, int component, int primitive, cons
 
 }  // namespace
 
-std::optional<Contact> narrowphase(const ComponentList& components, const Candidate& k,
+std::optional<Contact> narrowphase(const ComponentList& components, const PrimitivePair& k,
                                    GjkQuery& gjk, double alarm_um) {
   const ProximityComponent& a = components[static_cast<std::size_t>(k.component_a)];
   const ProximityComponent& b = components[static_cast<std::size_t>(k.component_b)];
@@ -89,7 +89,9 @@ std::optional<Contact> narrowphase(const ComponentList& components, const Candid
   c.gap_um = c.normal.dot(c.b.point_um - c.a.point_um) - (c.a.radius_um + c.b.radius_um);
   c.pair_class = k.pair_class;
   c.used_epa = g->used_epa;
-  if (!(c.gap_um < alarm_um)) return std::nullopt;
+  // Two surfaces were judged by their distance already; their gap is along the bisector, which
+  // may be longer.
+  if (!c.between_surfaces() && !(c.gap_um < alarm_um)) return std::nullopt;
   return c;
 }
 

@@ -10,8 +10,9 @@
 
 namespace filosim {
 
-/// The contact of a candidate if its surfaces are closer than alarm_um.
-std::optional<Contact> narrowphase(const ComponentList& components, const Candidate& candidate,
+/// The contact of a primitive pair if its surfaces are closer than alarm_um (contact.h's
+/// rules), which must be finite.
+std::optional<Contact> narrowphase(const ComponentList& components, const PrimitivePair& candidate,
                                    GjkQuery& gjk, double alarm_um);
 
 }  // namespace filosim

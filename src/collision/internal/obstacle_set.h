@@ -46,6 +46,10 @@ class ObstacleSet {
   /// obstacle side are indices into pieces() for p < pieces().size(), else planes().
   const std::vector<Piece>& pieces() const { return pieces_; }
   const std::vector<Plane>& planes() const { return planes_; }
+  /// Whether primitive p is the face of a mesh (a triangle, not a convex piece or a plane).
+  bool is_face(int p) const {
+    return p < static_cast<int>(pieces_.size()) && !pieces_[static_cast<std::size_t>(p)].convex;
+  }
   int primitive_count() const { return static_cast<int>(pieces_.size() + planes_.size()); }
   /// Whether a piece follows a caller's object, so the tree is refitted at every detection.
   bool follows_objects() const { return follows_objects_; }

@@ -23,6 +23,11 @@ int ProximityComponent::tree_primitive_count() const {
   return static_cast<int>(obstacle->pieces().size());
 }
 
+int ProximityComponent::primitive_count() const {
+  const int planes = active && obstacle ? static_cast<int>(obstacle->planes().size()) : 0;
+  return tree_primitive_count() + planes;
+}
+
 void ProximityComponent::rebuild_tree(double half_alarm_um) {
   std::vector<btDbvtVolume> volumes(static_cast<std::size_t>(tree_primitive_count()));
   for (std::size_t i = 0; i < volumes.size(); ++i) {

@@ -33,6 +33,8 @@ struct ProximityComponent {
   /// than the alarm distance have overlapping boxes.
   btDbvtVolume volume(int i, double half_alarm_um) const;
   int tree_primitive_count() const;
+  /// Every primitive a pair can name: the tree's, and an obstacle's planes after its pieces.
+  int primitive_count() const;
   void rebuild_tree(double half_alarm_um);
   void refit(double half_alarm_um);
 };

@@ -57,12 +57,7 @@ void EngineRecorder::frame(const Frame& f, const VolumeU16* cell_mask) {
   out.frame = f.index;
   const Geometry& g = *geometry_;
   if (proximity_) {
-    for (std::size_t c = 0; c < g.cells.size(); ++c) {
-      proximity_->set_positions(body_component(static_cast<int>(c)), f.body_positions[c]);
-    }
-    for (std::size_t k = 0; k < g.filopodia.size(); ++k) {
-      proximity_->set_positions(chain_component(g, static_cast<int>(k)), f.filopodium_positions[k]);
-    }
+    set_frame_positions(*proximity_, ComponentIndex(scene_, g), f);
     for (const Contact& c : proximity_->detect()) {
       out.penetration_um = std::max(out.penetration_um, -c.gap_um);
     }

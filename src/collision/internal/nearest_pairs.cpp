@@ -1,14 +1,10 @@
-#include "sim/contact_reduction.h"
+#include "collision/internal/nearest_pairs.h"
 
 #include <cstdint>
 #include <unordered_map>
 
 namespace filosim {
 namespace {
-
-bool triangle_pair(const Contact& c) {
-  return c.a.kind == PrimitiveKind::triangle && c.b.kind == PrimitiveKind::triangle;
-}
 
 std::uint64_t triangle_key(const ContactSide& s) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(s.component)) << 32) |
@@ -25,13 +21,13 @@ void keep_nearest_triangle_pairs(std::vector<Contact>& contacts) {
     if (!inserted && contacts[i].gap_um < contacts[it->second].gap_um) it->second = i;
   };
   for (std::size_t i = 0; i < contacts.size(); ++i) {
-    if (!triangle_pair(contacts[i])) continue;
+    if (!contacts[i].between_surfaces()) continue;
     consider(contacts[i].a, i);
     consider(contacts[i].b, i);
   }
   if (nearest.empty()) return;
   std::vector<char> keep(contacts.size(), 0);
-  for (std::size_t i = 0; i < contacts.size(); ++i) keep[i] = !triangle_pair(contacts[i]);
+  for (std::size_t i = 0; i < contacts.size(); ++i) keep[i] = !contacts[i].between_surfaces();
   for (const auto& [key, i] : nearest) keep[i] = 1;
   std::size_t out = 0;
   for (std::size_t i = 0; i < contacts.size(); ++i) {

@@ -1,0 +1,59 @@
+#pragma once
+// The contacts a time step makes rows of (docs/architecture.md, "Contacts"): contact.h defines
+// one record, this which records a step has, so that one module defines both.
+//
+// Detection on the free positions sees a pair only while its surfaces are within the alarm
+// distance, and a body's free motion alone can carry a pressed patch far beyond it: without its
+// contact forces a quasi-static body relaxes in one step to its shape without the contact and
+// springs back into its partner by its whole indentation. So the pairs found at the step's
+// start, on the last step's corrected positions, are held (every pair the free motion can carry
+// out of sight was close there), and each held pair that detection at the free positions does
+// not report again is measured there by the same routines, whatever its distance
+// (ProximityLayer::measure; a mesh obstacle's face keeps its plane). Of the pairs
+// against one obstacle plane one row is kept (internal/coplanar_rows.h), and of the pairs
+// between two surfaces each triangle's nearest (internal/nearest_pairs.h).
+//
+//   ContactSet contacts(make_scene_proximity(scene, geometry));
+//   each step: layer().set_positions(...) at the start; hold();
+//              free motion; layer().set_positions(...) at the free positions;
+//              one row per record of measure().
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "collision/contact.h"
+#include "collision/proximity_layer.h"
+
+namespace filosim {
+
+class ContactSet {
+ public:
+  /// Takes the layer (not null) that detects; its component ids are the contacts'.
+  explicit ContactSet(std::unique_ptr<ProximityLayer> layer);
+
+  ProximityLayer& layer() { return *layer_; }
+  const ProximityLayer& layer() const { return *layer_; }
+
+  /// Holds the pairs within the alarm distance at the layer's current positions (the step's
+  /// start) for the next measure().
+  void hold();
+  /// The step's contacts at the layer's current positions (the free ones): the pairs detected
+  /// there, then the held pairs not among them, each plane's and each triangle's rows reduced.
+  /// Valid until the next call.
+  const std::vector<Contact>& measure();
+
+  /// The contacts the last hold() found.
+  std::span<const Contact> held() const { return held_; }
+  /// How many held pairs the last measure() measured again because detection missed them.
+  int remeasured() const { return remeasured_; }
+
+ private:
+  std::unique_ptr<ProximityLayer> layer_;
+  std::vector<Contact> held_;
+  std::vector<PrimitivePair> found_;  ///< sorted, scratch of measure()
+  std::vector<Contact> missed_;
+  std::vector<Contact> contacts_;
+  int remeasured_ = 0;
+};
+
+}  // namespace filosim

@@ -1,0 +1,204 @@
+// Which contacts a step makes rows of (collision/contact_set.h): the pairs held from the step's
+// start are measured again at the new positions by the layer's own routines, a pair found again
+// is not doubled, and each triangle keeps its nearest pair between two surfaces
+// (internal/nearest_pairs.h).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <map>
+#include <tuple>
+
+#include "collision/contact_set.h"
+#include "collision/internal/nearest_pairs.h"
+#include "common/random.h"
+#include "test_shapes.h"
+
+namespace filosim {
+namespace {
+
+using PairKey = std::tuple<int, int, int, int>;
+
+PairKey key_of(const Contact& c) {
+  return {c.a.component, c.a.primitive, c.b.component, c.b.primitive};
+}
+
+ContactSide side(int component, int primitive, PrimitiveKind kind) {
+  ContactSide s;
+  s.component = component;
+  s.primitive = primitive;
+  s.kind = kind;
+  s.node_count = kind == PrimitiveKind::triangle ? 3 : kind == PrimitiveKind::segment ? 2 : 0;
+  return s;
+}
+
+Contact triangles(int ta, int tb, double gap) {
+  Contact c;
+  c.a = side(0, ta, PrimitiveKind::triangle);
+  c.b = side(1, tb, PrimitiveKind::triangle);
+  c.gap_um = gap;
+  return c;
+}
+
+TEST(NearestPairs, EachTriangleKeepsItsNearestPairAndOtherKindsStay) {
+  Contact capsule;
+  capsule.a = side(0, 7, PrimitiveKind::triangle);
+  capsule.b = side(2, 0, PrimitiveKind::segment);
+  capsule.gap_um = 0.5;
+  std::vector<Contact> contacts = {
+      triangles(0, 0, 0.10),  // a0's nearest is a0-b1; b0's nearest is a1-b0: dropped
+      triangles(0, 1, 0.05),  // nearest of a0 (and of b1)
+      capsule,                // not between two surfaces: kept
+      triangles(1, 0, 0.02),  // nearest of a1 and b0
+      triangles(1, 1, 0.08),  // neither's nearest: dropped
+      triangles(2, 2, -0.3),  // alone: kept
+  };
+  keep_nearest_triangle_pairs(contacts);
+  ASSERT_EQ(contacts.size(), 4u);
+  EXPECT_EQ(contacts[0].a.primitive, 0);
+  EXPECT_EQ(contacts[0].b.primitive, 1);
+  EXPECT_EQ(contacts[1].b.kind, PrimitiveKind::segment);
+  EXPECT_EQ(contacts[2].a.primitive, 1);
+  EXPECT_EQ(contacts[2].b.primitive, 0);
+  EXPECT_EQ(contacts[3].gap_um, -0.3);
+}
+
+TEST(NearestPairs, AnEmptyOrTrianglelessListIsUnchanged) {
+  std::vector<Contact> none;
+  keep_nearest_triangle_pairs(none);
+  EXPECT_TRUE(none.empty());
+  Contact wall;
+  wall.a = side(0, 3, PrimitiveKind::triangle);
+  wall.b = side(5, 0, PrimitiveKind::obstacle);
+  std::vector<Contact> one = {wall, wall};
+  keep_nearest_triangle_pairs(one);
+  EXPECT_EQ(one.size(), 2u);
+}
+
+// Two bodies and a filopodium of a third cell, 0.1 µm apart along x at the start.
+class HeldPairs : public ::testing::Test {
+ protected:
+  static constexpr double kAlarm = 0.3;
+  const test::TestBody a = test::ellipsoid_body(2, Vec3(2, 1.5, 1.5), Vec3(-2.05, 0, 0));
+  const test::TestBody b = test::ellipsoid_body(2, Vec3(2, 1.5, 1.5), Vec3(2.05, 0, 0));
+  const Mat3X chain = test::straight_chain(Vec3(-1, 0, 1.45), Vec3::UnitX(), 8, 0.25);
+
+  std::unique_ptr<ProximityLayer> layer(double alarm) const {
+    auto l = std::make_unique<ProximityLayer>(
+        ProximitySettings{alarm, CollisionClasses{true, true, true, false, false}});
+    l->add_body(1, a.surface, a.positions);
+    l->add_body(2, b.surface, b.positions);
+    l->add_chain(3, 0.1, chain);
+    return l;
+  }
+  // The start positions moved: b by `shift`, the chain by `lift`.
+  void move(ProximityLayer& l, const Vec3& shift, const Vec3& lift) const {
+    l.set_positions(0, a.positions);
+    l.set_positions(1, b.positions.colwise() + shift);
+    l.set_positions(2, chain.colwise() + lift);
+  }
+};
+
+// Moved apart beyond the alarm distance, every held pair is still a contact, with the points,
+// normal and gap a layer that sees that far measures there: the same routines, not the records
+// moved by their weights.
+TEST_F(HeldPairs, AreMeasuredAgainWhereDetectionNoLongerSeesThem) {
+  ContactSet set(layer(kAlarm));
+  set.hold();
+  ASSERT_GT(set.held().size(), 10u);
+  const Vec3 shift(0.5, 0.02, -0.01), lift(0.01, 0.03, 0.45);
+  move(set.layer(), shift, lift);
+  const std::vector<Contact>& contacts = set.measure();
+  EXPECT_EQ(set.remeasured(), static_cast<int>(set.held().size()));
+  auto far = layer(10.0);
+  move(*far, shift, lift);
+  std::map<PairKey, Contact> seen;
+  for (const Contact& c : far->detect()) seen[key_of(c)] = c;
+  int between_surfaces = 0;
+  for (const Contact& c : contacts) {
+    ASSERT_TRUE(seen.count(key_of(c)));
+    const Contact& f = seen[key_of(c)];
+    EXPECT_NEAR(c.gap_um, f.gap_um, 1e-12);
+    EXPECT_LT((c.normal - f.normal).norm(), 1e-12);
+    EXPECT_LT((c.a.point_um - f.a.point_um).norm(), 1e-12);
+    EXPECT_LT((c.b.point_um - f.b.point_um).norm(), 1e-12);
+    EXPECT_GT(c.gap_um, kAlarm);
+    between_surfaces += c.between_surfaces();
+  }
+  EXPECT_GT(between_surfaces, 0);
+}
+
+// The gap of a held pair with a filopodium, measured at slightly moved positions, changes to
+// first order by the row's own linearisation n·(Σ w_b Δx_b − Σ w_a Δx_a): the error falls with
+// the square of the motion. (Between two surfaces the facing points slide over tilted faces, a
+// first-order change the rows leave to the next step's measurement.)
+TEST_F(HeldPairs, GapAtMovedPositionsMatchesTheRowLinearisation) {
+  RandomStream r = RandomStream(17).child("held");
+  const auto random_motion = [&r](Eigen::Index nodes) {
+    Mat3X d(3, nodes);
+    for (Eigen::Index i = 0; i < nodes; ++i) d.col(i) = r.unit_vector();
+    return d;
+  };
+  const std::array<Mat3X, 3> motion = {random_motion(a.positions.cols()),
+                                       random_motion(b.positions.cols()),
+                                       random_motion(chain.cols())};
+  ContactSet set(layer(kAlarm));
+  set.hold();
+  const std::vector<Contact> start = set.measure();
+  ASSERT_FALSE(start.empty());
+  std::vector<Contact> with_filopodium;
+  for (const Contact& c : start) {
+    if (!c.between_surfaces()) with_filopodium.push_back(c);
+  }
+  ASSERT_GT(with_filopodium.size(), 3u);
+  // n·(Σ w_b Δx_b − Σ w_a Δx_a) for motions eps × motion.
+  const auto side_motion = [&](const ContactSide& s, double eps) {
+    Vec3 m = Vec3::Zero();
+    for (int i = 0; i < s.node_count; ++i) {
+      m += s.weights[i] * eps *
+           motion[static_cast<std::size_t>(s.component)].col(s.nodes[static_cast<std::size_t>(i)]);
+    }
+    return m;
+  };
+  std::vector<double> worst;
+  int compared = 0;
+  for (double eps : {1e-4, 1e-5}) {
+    ProximityLayer& l = set.layer();
+    l.set_positions(0, a.positions + eps * motion[0]);
+    l.set_positions(1, b.positions + eps * motion[1]);
+    l.set_positions(2, chain + eps * motion[2]);
+    const std::vector<Contact> moved = l.measure(with_filopodium);
+    ASSERT_EQ(moved.size(), with_filopodium.size());
+    double w = 0.0;
+    for (std::size_t k = 0; k < moved.size(); ++k) {
+      const Contact& s = with_filopodium[k];
+      const double predicted =
+          s.gap_um + s.normal.dot(side_motion(s.b, eps) - side_motion(s.a, eps));
+      w = std::max(w, std::abs(moved[k].gap_um - predicted));
+      ++compared;
+    }
+    worst.push_back(w);
+  }
+  const double ratio = worst[0] / std::max(worst[1], 1e-300);
+  std::printf(
+      "held gaps against the rows' linearisation: %d pairs, error %.3g at 1e-4 um, "
+      "%.3g at 1e-5 um (ratio %.1f)\n",
+      compared / 2, worst[0], worst[1], ratio);
+  EXPECT_LT(worst[0], 1e-6);
+  EXPECT_GT(ratio, 30.0);  // second order: 100 for an exactly quadratic error
+}
+
+// A held pair that detection at the new positions reports again appears once.
+TEST_F(HeldPairs, APairFoundAgainIsNotDoubled) {
+  ContactSet set(layer(kAlarm));
+  set.hold();
+  move(set.layer(), Vec3(0.01, 0, 0), Vec3::Zero());
+  const std::vector<Contact>& contacts = set.measure();
+  EXPECT_LT(set.remeasured(), static_cast<int>(set.held().size()) / 2);
+  std::map<PairKey, int> count;
+  for (const Contact& c : contacts) ++count[key_of(c)];
+  for (const auto& [key, n] : count) EXPECT_EQ(n, 1);
+}
+
+}  // namespace
+}  // namespace filosim
