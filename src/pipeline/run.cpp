@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "collision/contact_vtk.h"
 #include "collision/start_clearance.h"
@@ -204,9 +205,12 @@ void Run::abandon(int frames_done, bool files_closed, const nlohmann::json& why)
 nlohmann::json Run::report(bool complete, int frames_done) {
   if (images_) images_->report_stages();
   if (sim_) {
-    const long steps = sim_->totals().steps;
-    for (const char* stage : {"mechanics.dynamics", "mechanics.detection", "mechanics.response"}) {
-      if (plans(plan_, stage)) clock_.set(stage, steps, sim_->seconds(stage));
+    const MechanicsTotals& t = sim_->totals();
+    const std::pair<const char*, double> stages[] = {{"mechanics.dynamics", t.seconds_dynamics},
+                                                     {"mechanics.detection", t.seconds_detection},
+                                                     {"mechanics.response", t.seconds_response}};
+    for (const auto& [stage, seconds] : stages) {
+      if (plans(plan_, stage)) clock_.set(stage, t.steps, seconds);
     }
   }
   nlohmann::json r = run_header(*context_, threads_);

@@ -93,7 +93,6 @@ struct RigidSimulation::Impl {
   long step = 0;
   StepRecord record;
   MechanicsTotals totals;
-  double seconds_dynamics = 0.0, seconds_detection = 0.0;
 };
 
 RigidSimulation::Impl::Impl(const Scene& s, const Geometry& g)
@@ -285,14 +284,13 @@ const StepRecord& RigidSimulation::step() {
   };
   for (int k = 1; k <= substeps; ++k) s.substep(frame_time(k - 1), frame_time(k));
   const double ms_dynamics = 1e3 * dynamics.seconds();
-  s.seconds_dynamics += ms_dynamics / 1e3;
 
   // Bullet's contacts after the last substep.
   const btCollisionDispatcher& d = s.world->dispatcher();
   for (int m = 0; m < d.getNumManifolds(); ++m) {
     const btPersistentManifold* manifold = d.getManifoldByIndexInternal(m);
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      ++s.record.contacts;
+      ++s.record.contact_rows;
       s.record.total_normal_force_pn +=
           manifold->getContactPoint(p).getAppliedImpulse() / s.report.scaling.substep_s;
     }
@@ -330,7 +328,6 @@ const StepRecord& RigidSimulation::step() {
   Stopwatch detection;
   s.measure();
   s.record.ms_detection = 1e3 * detection.seconds();
-  s.seconds_detection += s.record.ms_detection / 1e3;
   s.totals.add(s.record, s.report.scaling.solver_iterations, static_cast<int>(s.cells.size()));
   return s.record;
 }
@@ -396,12 +393,5 @@ const std::vector<Eigen::Index>& RigidSimulation::core_nodes(int cell_index) con
 }
 
 const RigidReport& RigidSimulation::report() const { return impl_->report; }
-
-double RigidSimulation::seconds(const char* stage) const {
-  const std::string name(stage);
-  if (name == "mechanics.dynamics") return impl_->seconds_dynamics;
-  if (name == "mechanics.detection") return impl_->seconds_detection;
-  return 0.0;
-}
 
 }  // namespace filosim::rigid

@@ -59,9 +59,9 @@ class RigidSimulation {
   const std::vector<Contact>& last_contacts() const;
   /// Every node of a cell: the whole rigid body is driven.
   const std::vector<Eigen::Index>& core_nodes(int cell_index) const;
+  /// totals() times mechanics.dynamics as Bullet's substeps and mechanics.detection as the
+  /// penetration measurement.
   const RigidReport& report() const;
-  /// mechanics.dynamics (Bullet's substeps), mechanics.detection (the measurement).
-  double seconds(const char* stage) const;
 
  private:
   struct Impl;

@@ -52,7 +52,6 @@ struct Simulation::Impl {
   std::vector<Contact> contacts;  // the step's, at the free positions (collision/contact_set.h)
   std::vector<ConstraintRow> rows;
   VecX impulse, violation_after;
-  double seconds_dynamics = 0, seconds_detection = 0, seconds_response = 0;
   bool warned_infeasible = false, warned_unconverged = false;
 };
 
@@ -119,7 +118,7 @@ void Simulation::Impl::respond() {
   }
   record.equality_rows = static_cast<int>(rows.size());
   append_contact_rows(contacts, model, scene.solver.contact_distance_um, rows);
-  record.contacts = static_cast<int>(rows.size()) - record.equality_rows;
+  record.contact_rows = static_cast<int>(rows.size()) - record.equality_rows;
   record.epa_contacts = static_cast<int>(
       std::count_if(contacts.begin(), contacts.end(), [](const Contact& c) { return c.used_epa; }));
   impulse.resize(0);
@@ -269,9 +268,6 @@ const StepRecord& Simulation::step() {
   s.record.ms_response = 1e3 * clock.seconds();
   s.guard.check(s.model, s.step, s.scene.solver.max_step_motion_um,
                 [&s](int id) { return s.index.name(id); });
-  s.seconds_dynamics += s.record.ms_dynamics / 1e3;
-  s.seconds_detection += s.record.ms_detection / 1e3;
-  s.seconds_response += s.record.ms_response / 1e3;
   s.finish_record();
   s.totals.add(s.record, s.scene.solver.max_iterations, s.model.body_count());
   return s.record;
@@ -347,13 +343,5 @@ VecX Simulation::von_mises_stress(int cell_index) const {
 
 bool Simulation::has_detection() const { return impl_->contact_set != nullptr; }
 bool Simulation::has_response() const { return !impl_->roots.empty() || has_detection(); }
-
-double Simulation::seconds(const char* stage) const {
-  const std::string s(stage);
-  if (s == "mechanics.dynamics") return impl_->seconds_dynamics;
-  if (s == "mechanics.detection") return impl_->seconds_detection;
-  if (s == "mechanics.response") return impl_->seconds_response;
-  return 0.0;
-}
 
 }  // namespace filosim

@@ -54,10 +54,6 @@ class Simulation {
   bool has_response() const;
   bool has_detection() const;
 
-  /// Seconds spent per stage so far: mechanics.dynamics, mechanics.detection,
-  /// mechanics.response.
-  double seconds(const char* stage) const;
-
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

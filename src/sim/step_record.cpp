@@ -9,7 +9,10 @@ void MechanicsTotals::add(const StepRecord& r, int max_iterations, int bodies) {
   body_steps += bodies;
   body_cg_iterations_sum += r.body_cg_iterations;
   body_factorizations += r.body_factorizations;
-  contacts_total += r.contacts;
+  contact_rows_total += r.contact_rows;
+  seconds_dynamics += r.ms_dynamics / 1e3;
+  seconds_detection += r.ms_detection / 1e3;
+  seconds_response += r.ms_response / 1e3;
   max_penetration_um = std::max(max_penetration_um, r.max_penetration_um);
   max_attachment_error_um = std::max(max_attachment_error_um, r.max_attachment_error_um);
   pgs_iterations_sum += r.pgs_iterations;

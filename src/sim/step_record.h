@@ -10,7 +10,7 @@ struct StepRecord {
   long step = 0;          ///< from 1
   int frame = 0;          ///< the frame the step leads to: ceil(step / steps_per_frame)
   double time_s = 0.0;    ///< at the end of the step
-  int contacts = 0;       ///< contact rows
+  int contact_rows = 0;   ///< Signorini rows (one per contact record)
   int equality_rows = 0;  ///< root rows
   int pgs_iterations = 0;
   double pgs_residual_um = 0.0;  ///< largest row residual at exit
@@ -35,7 +35,7 @@ struct StepRecord {
 
 struct MechanicsTotals {
   long steps = 0;
-  long contacts_total = 0;
+  long contact_rows_total = 0;  ///< run.json contacts_total
   double max_penetration_um = 0.0;
   double max_attachment_error_um = 0.0;
   double pgs_iterations_sum = 0.0;
@@ -46,6 +46,10 @@ struct MechanicsTotals {
   long body_steps = 0;  ///< bodies × steps
   double body_cg_iterations_sum = 0.0;
   long body_factorizations = 0;
+  /// Seconds of the run.json stages mechanics.dynamics, mechanics.detection, mechanics.response.
+  double seconds_dynamics = 0.0;
+  double seconds_detection = 0.0;
+  double seconds_response = 0.0;
 
   void add(const StepRecord& r, int max_iterations, int bodies);
   double pgs_iterations_mean() const { return steps > 0 ? pgs_iterations_sum / steps : 0.0; }

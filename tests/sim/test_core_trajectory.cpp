@@ -39,7 +39,7 @@ TEST(CoreTrajectory, EveryCoreNodeMovesExactlyWithTheTrajectory) {
   int contact_steps = 0;
   for (long s = 1; s <= total_steps(scene); ++s) {
     const StepRecord& r = run.sim().step();
-    contact_steps += r.contacts > 0;
+    contact_steps += r.contact_rows > 0;
     const Vec3 centre = expected_centre(cell.body.center_um, cell.trajectory.waypoints,
                                         static_cast<double>(s) / scene.info.steps_per_frame);
     const Frame f = run.now();

@@ -21,7 +21,7 @@ TEST(FilopodiumContact, BendsAroundTheBodyLikeAPointLoadedCantilever) {
   int contact_steps = 0;
   for (long s = 0; s < total_steps(run.scene()); ++s) {
     const StepRecord& r = run.sim().step();
-    contact_steps += r.contacts > 0 && r.total_normal_force_pn > 0;
+    contact_steps += r.contact_rows > 0 && r.total_normal_force_pn > 0;
     const Frame f = run.now();
     min_gap = std::min(min_gap, test::capsule_gap_um(f.filopodium_positions[0], fil.radius_um,
                                                      run.body_surface(f, 1)));

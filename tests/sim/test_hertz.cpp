@@ -90,7 +90,7 @@ TEST(Hertz, TwoSpheresFollowTheHertzLaw) {
     std::printf(
         "step %3ld delta %.4f um force %9.2f pN hertz %9.2f pN rows %4d pgs %4d%s gap "
         "%+.5f um  %.0f ms\n",
-        r.step, d, r.total_normal_force_pn, hertz, r.contacts, r.pgs_iterations,
+        r.step, d, r.total_normal_force_pn, hertz, r.contact_rows, r.pgs_iterations,
         r.pgs_converged ? "" : " NOT CONVERGED", gap,
         r.ms_dynamics + r.ms_detection + r.ms_response);
     std::fflush(stdout);

@@ -41,7 +41,7 @@ void EngineRecorder::start(const Geometry& geometry) {
 
 void EngineRecorder::step(const StepRecord& r) {
   pending_.mechanics_ms += r.ms_dynamics + r.ms_detection + r.ms_response;
-  pending_.contacts_mean += r.contacts;
+  pending_.contacts_mean += r.contact_rows;
   pending_.force_mean_pn += r.total_normal_force_pn;
   ++pending_steps_;
 }

@@ -18,7 +18,6 @@ class ForwardingEngine : public MechanicsEngine {
   std::vector<PairContacts> contact_pairs() const override { return sim_.contact_pairs(); }
   const std::vector<Contact>& last_contacts() const override { return sim_.last_contacts(); }
   const std::vector<Eigen::Index>& core_nodes(int c) const override { return sim_.core_nodes(c); }
-  double seconds(const char* stage) const override { return sim_.seconds(stage); }
 
  protected:
   const Geometry& geometry_;

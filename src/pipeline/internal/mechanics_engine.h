@@ -29,8 +29,6 @@ class MechanicsEngine {
   /// Per cell: the nodes its trajectory drives, and the von Mises stress per tetrahedron [Pa].
   virtual const std::vector<Eigen::Index>& core_nodes(int cell_index) const = 0;
   virtual VecX von_mises_stress(int cell_index) const = 0;
-  /// Seconds per mechanics stage so far (mechanics.dynamics, .detection, .response).
-  virtual double seconds(const char* stage) const = 0;
   /// The engine's own figures in run.json: into each `mesh` cell and filopodium entry, and
   /// sections of `run` (FEM: relaxation; rigid: rigid).
   virtual void add_report(nlohmann::json& run, nlohmann::json& mesh) const = 0;

@@ -26,7 +26,7 @@ MechanicsLog::MechanicsLog(const RunContext& c, bool contacts) {
 }
 
 void MechanicsLog::step(const StepRecord& r) {
-  steps_ << r.step << ',' << r.frame << ',' << r.time_s << ',' << r.contacts << ','
+  steps_ << r.step << ',' << r.frame << ',' << r.time_s << ',' << r.contact_rows << ','
          << r.equality_rows << ',' << r.pgs_iterations << ',' << r.pgs_residual_um << ','
          << r.max_penetration_um << ',' << r.max_attachment_error_um << ','
          << r.total_normal_force_pn << ',' << r.kinetic_energy << ',' << r.elastic_energy << ','

@@ -73,7 +73,7 @@ nlohmann::json stage_report(const StageClock& clock) {
 
 nlohmann::json mechanics_report(const MechanicsTotals& t) {
   return {{"steps", t.steps},
-          {"contacts_total", t.contacts_total},
+          {"contacts_total", t.contact_rows_total},
           {"max_penetration_um", t.max_penetration_um},
           {"max_attachment_error_um", t.max_attachment_error_um},
           {"pgs_iterations_mean", t.pgs_iterations_mean()},
