@@ -29,7 +29,6 @@ filosim_add_module(mechanics
           constraint_row.cpp
           constraint_warm_start.cpp
           lcp_certificate.cpp
-          lcp_enumeration.cpp
           lcp_problem.cpp
           mode_damping.cpp
           pgs.cpp

@@ -1,5 +1,6 @@
-// The invariant suite of the corotational beam element and its derivatives
-// against finite differences (item 2), at large rotations.
+// The corotational beam element (mechanics/beam_element.h) at large rotations: its tangent's
+// asymmetry under load, the linear Timoshenko stiffness at rest and the energies of pure modes
+// (the invariants every element type is held to: element_invariants.h, instantiated here).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -7,6 +8,7 @@
 #include <numbers>
 
 #include "beam_test_support.h"
+#include "element_invariants.h"
 #include "mechanics/beam_element.h"
 #include "mechanics/rotation.h"
 #include "support/finite_difference.h"
@@ -45,14 +47,14 @@ BeamElementState random_deformed(RandomStream& rng, const BeamElementState& rest
   return test::moved_rigidly(s, test::random_rotation(rng, 179.0 / 180.0 * kPi), rng.unit_vector());
 }
 
-struct Case {
+struct BeamCase {
   BeamElementRest rest;
   BeamElementState state;
 };
 
-std::vector<Case> random_cases(const char* name, int count) {
+std::vector<BeamCase> random_cases(const char* name, int count) {
   RandomStream rng = RandomStream(2024).child(name);
-  std::vector<Case> cases;
+  std::vector<BeamCase> cases;
   for (int i = 0; i < count; ++i) {
     const BeamElementState rest = random_rest(rng, i % 2 == 0 ? 0.0 : 0.5);
     cases.push_back({make_beam_element_rest(paper_section(), rest), random_deformed(rng, rest)});
@@ -60,29 +62,56 @@ std::vector<Case> random_cases(const char* name, int count) {
   return cases;
 }
 
-TEST(BeamElement, ForceIsTheExactGradientOfTheEnergy) {
-  for (const Case& c : random_cases("gradient", 20)) {
-    const auto energy = [&](const VecX& d) { return beam_energy(c.rest, perturbed(c.state, d)); };
-    EXPECT_TRUE(test::gradient_matches_finite_differences(
-        energy, beam_energy_gradient(c.rest, c.state), 1e-6, 1e-6));
+// The beam element for the invariant suite: 12 unknowns δ = (δx_a, δθ_a, δx_b, δθ_b), rotations
+// spatial; beam_energy_gradient is ∇E, minus the force.
+struct BeamTraits {
+  static constexpr int kDofs = 12;
+  using Case = BeamCase;
+  static std::vector<Case> deformed() { return random_cases("invariants", 20); }
+  static std::vector<Case> rigidly_moved() {
+    RandomStream rng = RandomStream(2024).child("rigid");
+    std::vector<Case> out;
+    for (const double turn : {0.0, 0.5, 1.2}) {
+      const BeamElementState rest = random_rest(rng, turn);
+      const BeamElementRest r = make_beam_element_rest(paper_section(), rest);
+      for (const double angle_deg : {0.0, 30.0, 90.0, 135.0, 179.0}) {
+        const Quat R(Eigen::AngleAxisd(angle_deg / 180.0 * kPi, rng.unit_vector()));
+        out.push_back({r, test::moved_rigidly(rest, R, 3.0 * rng.unit_vector())});
+      }
+    }
+    return out;
   }
-}
+  static double energy(const Case& c, const VecX& d) {
+    return beam_energy(c.rest, perturbed(c.state, d));
+  }
+  static VecX force(const Case& c, const VecX& d) {
+    return -beam_energy_gradient(c.rest, perturbed(c.state, d));
+  }
+  static MatX consistent_tangent(const Case& c) {
+    return beam_consistent_stiffness(c.rest, c.state);
+  }
+  static MatX assembled_tangent(const Case& c) {
+    return beam_gauss_newton_stiffness(c.rest, c.state);
+  }
+  static Case moved(const Case& c, const Mat3& r, const Vec3& t) {
+    return {c.rest, test::moved_rigidly(c.state, Quat(r), t)};
+  }
+  static VecX turned(const VecX& f, const Mat3& r) {
+    VecX out(12);
+    for (int k = 0; k < 4; ++k) out.segment<3>(3 * k) = r * f.segment<3>(3 * k);
+    return out;
+  }
+  static double step(const Case&) { return 1e-6; }
+  static double force_scale(const Case&) { return paper_section().axial_rigidity_pn(); }
+};
 
-TEST(BeamElement, ConsistentTangentIsTheDerivativeOfTheForce) {
-  for (const Case& c : random_cases("tangent", 20)) {
-    const auto gradient = [&](const VecX& d) -> VecX {
-      return beam_energy_gradient(c.rest, perturbed(c.state, d));
-    };
-    EXPECT_TRUE(test::jacobian_matches_finite_differences(
-        gradient, beam_consistent_stiffness(c.rest, c.state), 1e-6, 1e-4));
-  }
-}
+INSTANTIATE_TYPED_TEST_SUITE_P(Beam, ElementInvariants, BeamTraits);
 
 TEST(BeamElement, ConsistentTangentIsNotSymmetricUnderLoad) {
   // With spatial rotation perturbations the tangent's antisymmetric part is fixed by the
   // moments alone: K_c − K_cᵀ = −[∇_θ E]× on each node's rotation block and 0 elsewhere, since
   // exp(δ)exp(δ') = exp(δ + δ' + ½ δ×δ' + …). Loaded elements have moments, so K_c ≠ K_cᵀ.
-  for (const Case& c : random_cases("asymmetry", 10)) {
+  for (const BeamCase& c : random_cases("asymmetry", 10)) {
     const Mat12 k = beam_consistent_stiffness(c.rest, c.state);
     const Vec12 g = beam_energy_gradient(c.rest, c.state);
     Mat12 expected = Mat12::Zero();
@@ -93,48 +122,9 @@ TEST(BeamElement, ConsistentTangentIsNotSymmetricUnderLoad) {
   }
 }
 
-TEST(BeamElement, ZeroForceAtRestAndUnderRigidMotions) {
-  RandomStream rng = RandomStream(2024).child("rigid");
-  const BeamSection section = paper_section();
-  const double force_scale = section.axial_rigidity_pn();
-  for (const double turn : {0.0, 0.5, 1.2}) {
-    const BeamElementState rest = random_rest(rng, turn);
-    const BeamElementRest r = make_beam_element_rest(section, rest);
-    for (const double angle_deg : {0.0, 30.0, 90.0, 135.0, 179.0}) {
-      const Quat R(Eigen::AngleAxisd(angle_deg / 180.0 * kPi, rng.unit_vector()));
-      const BeamElementState moved = test::moved_rigidly(rest, R, 3.0 * rng.unit_vector());
-      EXPECT_LT(beam_energy_gradient(r, moved).norm(), 1e-12 * force_scale)
-          << "turn " << turn << ", rotation " << angle_deg << " deg";
-      EXPECT_LT(beam_energy(r, moved), 1e-24 * force_scale * kSegment);
-    }
-  }
-}
-
-TEST(BeamElement, ForceIsObjective) {
-  RandomStream rng = RandomStream(2024).child("objective");
-  for (const Case& c : random_cases("objective", 5)) {
-    const Quat R = test::random_rotation(rng, 179.0 / 180.0 * kPi);
-    const BeamElementState moved = test::moved_rigidly(c.state, R, rng.unit_vector());
-    const Vec12 g = beam_energy_gradient(c.rest, c.state);
-    Vec12 rotated;
-    for (int k = 0; k < 4; ++k) rotated.segment<3>(3 * k) = R * g.segment<3>(3 * k);
-    EXPECT_TRUE(test::matrices_near(beam_energy_gradient(c.rest, moved), rotated, 1e-9));
-    EXPECT_NEAR(beam_energy(c.rest, moved), beam_energy(c.rest, c.state),
-                1e-12 * beam_energy(c.rest, c.state));
-  }
-}
-
-TEST(BeamElement, AssembledTangentIsSymmetricPsdAndExactWithoutStress) {
+// Without stress (rest, or rigidly moved) the assembled tangent is the consistent one.
+TEST(BeamElement, AssembledTangentIsExactWithoutStress) {
   RandomStream rng = RandomStream(2024).child("psd");
-  for (const Case& c : random_cases("psd", 10)) {
-    const Mat12 k = beam_gauss_newton_stiffness(c.rest, c.state);
-    EXPECT_TRUE(test::matrices_near(k, k.transpose(), 1e-12 * k.norm()));
-    const Eigen::SelfAdjointEigenSolver<Mat12> eig(k);
-    EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-12 * k.norm());
-    // Rank 7: the six rigid motions cost nothing.
-    EXPECT_LT(eig.eigenvalues()(5), 1e-10 * k.norm());
-    EXPECT_GT(eig.eigenvalues()(6), 1e-6 * k.norm());
-  }
   const BeamSection section = paper_section();
   for (const double turn : {0.0, 0.7}) {
     const BeamElementState rest = random_rest(rng, turn);

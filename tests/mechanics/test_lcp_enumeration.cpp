@@ -2,8 +2,8 @@
 // its active sets, planted solutions (random_lcp.h), redundant rows, and infeasibility.
 #include <gtest/gtest.h>
 
-#include "mechanics/lcp_enumeration.h"
 #include "random_lcp.h"
+#include "support/lcp_enumeration.h"
 
 namespace filosim {
 namespace {

@@ -10,9 +10,9 @@
 #include <cstdio>
 #include <limits>
 
-#include "mechanics/lcp_enumeration.h"
 #include "mechanics/pgs.h"
 #include "random_lcp.h"
+#include "support/lcp_enumeration.h"
 
 namespace filosim {
 namespace {

@@ -1,7 +1,6 @@
-// The corotational tetrahedron (mechanics/tet_element.h) against finite differences, closed
-// forms and the invariants every element type is held to (zero force at rest and under any
-// rigid motion, ...), on random elements: moderately deformed, nearly flattened, inverted, and
-// slivers at rest.
+// The corotational tetrahedron (mechanics/tet_element.h) against closed forms, on random
+// elements: moderately deformed, nearly flattened, inverted, and slivers at rest (the
+// invariants every element type is held to: test_element_invariants.cpp).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -13,6 +12,7 @@
 
 #include "common/error.h"
 #include "common/random.h"
+#include "element_invariants.h"
 #include "mechanics/tet_element.h"
 #include "support/finite_difference.h"
 #include "tet_test_elements.h"
@@ -21,91 +21,55 @@ namespace filosim {
 namespace {
 
 using test::flatten;
-using test::unflatten;
 
 const LameParameters kPaperBody = lame_parameters(1e4, 0.45);  // E = 10 kPa, ν = 0.45
 
-struct Sample {
-  std::string kind;
-  TetRestData rest;
-  Mat34 x;
-  double step;  // finite-difference step [µm]
+// The tetrahedron for the invariant suite: 12 translational unknowns; tet_force is the force.
+struct TetTraits {
+  static constexpr int kDofs = 12;
+  using Case = test::TetSample;
+  static std::vector<Case> deformed() { return test::tet_samples(); }
+  static std::vector<Case> rigidly_moved() {
+    RandomStream random = RandomStream(4).child("rigid");
+    std::vector<Case> out;
+    for (int s = 0; s < 10; ++s) {
+      const Mat34 rest = test::random_rest_tet(random);
+      const Vec3 axis = random.unit_vector();
+      const Vec3 t(random.uniform(-5, 5), random.uniform(-5, 5), random.uniform(-5, 5));
+      for (const double degrees : {0.0, 90.0, 179.0}) {
+        const Mat3 r = Eigen::AngleAxisd(degrees * M_PI / 180.0, axis).toRotationMatrix();
+        out.push_back({"rigid", tet_rest_data(rest), test::deform(rest, r, t), 0.0});
+      }
+    }
+    return out;
+  }
+  static double energy(const Case& c, const VecX& d) {
+    return tet_energy(c.rest, kPaperBody, c.x + test::unflatten(d));
+  }
+  static VecX force(const Case& c, const VecX& d) {
+    return flatten(tet_force(c.rest, kPaperBody, c.x + test::unflatten(d)));
+  }
+  static MatX consistent_tangent(const Case& c) {
+    return tet_consistent_stiffness(c.rest, kPaperBody, c.x);
+  }
+  static MatX assembled_tangent(const Case& c) { return tet_stiffness(c.rest, kPaperBody, c.x); }
+  static Case moved(const Case& c, const Mat3& r, const Vec3& t) {
+    Case m = c;
+    m.x = (r * c.x).colwise() + t;
+    return m;
+  }
+  static VecX turned(const VecX& f, const Mat3& r) { return flatten(r * test::unflatten(f)); }
+  static double step(const Case& c) { return c.step; }
+  static double force_scale(const Case&) { return 1e4 * 1.0; }  // E · area of a 1 µm element
 };
 
-// The central-difference step, 1e-5 of the shortest altitude of the rest element: smaller,
-// roundoff in the energy (~1e-15 relative, through the SVD) dominates; larger, truncation does
-// on slivers.
-double fd_step(const TetRestData& rest) {
-  double largest_face = 0.0;
-  for (int skip = 0; skip < 4; ++skip) {
-    Mat3 p;
-    int f = 0;
-    for (int a = 0; a < 4; ++a) {
-      if (a != skip) p.col(f++) = rest.rest_positions.col(a);
-    }
-    largest_face =
-        std::max(largest_face, 0.5 * (p.col(1) - p.col(0)).cross(p.col(2) - p.col(0)).norm());
-  }
-  return 1e-5 * 3.0 * rest.volume_um3 / largest_face;
-}
-
-// Twenty random elements of each kind; every deformation also rotates and translates.
-std::vector<Sample> samples() {
-  RandomStream random = RandomStream(4).child("tet_element_samples");
-  std::vector<Sample> out;
-  for (int s = 0; s < 20; ++s) {
-    const Vec3 t(random.uniform(-5, 5), random.uniform(-5, 5), random.uniform(-5, 5));
-    const Mat34 rest = test::random_rest_tet(random);
-    const Vec3 moderate(random.uniform(0.7, 1.4), random.uniform(0.7, 1.4),
-                        random.uniform(0.7, 1.4));
-    const Vec3 flat(random.uniform(0.8, 1.2), random.uniform(0.8, 1.2), 1e-3);
-    const Vec3 inverted(random.uniform(0.8, 1.2), random.uniform(0.8, 1.2),
-                        -random.uniform(0.1, 0.5));
-    for (const auto& [kind, stretches] :
-         {std::pair{"moderate", moderate}, std::pair{"nearly flat", flat},
-          std::pair{"inverted", inverted}}) {
-      const Mat3 f = test::deformation_with_stretches(random, stretches);
-      const TetRestData data = tet_rest_data(rest);
-      out.push_back({kind, data, test::deform(rest, f, t), fd_step(data)});
-    }
-    // A sliver at rest: the fourth node 2 % of an edge above the opposite face.
-    Mat34 sliver = rest;
-    sliver.col(3) =
-        (rest.col(0) + rest.col(1) + rest.col(2)) / 3.0 +
-        0.02 * (rest.col(1) - rest.col(0)).cross(rest.col(2) - rest.col(0)).normalized();
-    const Mat3 f = test::deformation_with_stretches(random, moderate);
-    const TetRestData data = tet_rest_data(sliver);
-    out.push_back({"sliver", data, test::deform(sliver, f, t), fd_step(data)});
-  }
-  return out;
-}
-
-TEST(TetElement, ForceIsMinusTheEnergyGradient) {
-  for (const Sample& s : samples()) {
-    const auto energy = [&](const VecX& d) {
-      return tet_energy(s.rest, kPaperBody, s.x + unflatten(d));
-    };
-    const VecX gradient = -flatten(tet_force(s.rest, kPaperBody, s.x));
-    EXPECT_TRUE(test::gradient_matches_finite_differences(energy, gradient, s.step, 1e-6))
-        << s.kind;
-  }
-}
-
-TEST(TetElement, ConsistentTangentIsMinusTheForceJacobian) {
-  for (const Sample& s : samples()) {
-    const auto minus_force = [&](const VecX& d) -> VecX {
-      return -flatten(tet_force(s.rest, kPaperBody, s.x + unflatten(d)));
-    };
-    const Mat12 k = tet_consistent_stiffness(s.rest, kPaperBody, s.x);
-    EXPECT_TRUE(test::jacobian_matches_finite_differences(minus_force, k, s.step, 1e-4)) << s.kind;
-  }
-}
+INSTANTIATE_TYPED_TEST_SUITE_P(Tet, ElementInvariants, TetTraits);
 
 // The force is implemented through the first Piola–Kirchhoff stress; the definition is
 // f = −R K_e (Rᵀx − X) and E = ½ (Rᵀx − X)ᵀ K_e (Rᵀx − X). Equal to roundoff, which a sliver's
 // ill-conditioned D_m amplifies to ~1e-10.
 TEST(TetElement, ForceAndEnergyEqualTheirCorotatedStiffnessForms) {
-  for (const Sample& s : samples()) {
+  for (const test::TetSample& s : test::tet_samples()) {
     const Mat3 r = polar_rotation(tet_deformation_gradient(s.rest, s.x)).rotation;
     const Vec12 u = flatten(r.transpose() * s.x - s.rest.rest_positions);
     const Mat12 ke = tet_rest_stiffness(s.rest, kPaperBody);
@@ -164,36 +128,8 @@ TEST(TetElement, AssembledTangentEqualsConsistentAtRestAndUnderRotations) {
   }
 }
 
-TEST(TetElement, NoForceAtRestOrUnderRigidMotion) {
-  RandomStream random = RandomStream(4).child("rigid");
-  for (int s = 0; s < 10; ++s) {
-    const Mat34 rest = test::random_rest_tet(random);
-    const TetRestData data = tet_rest_data(rest);
-    const Vec3 axis = random.unit_vector();
-    const Vec3 t(random.uniform(-5, 5), random.uniform(-5, 5), random.uniform(-5, 5));
-    for (const double degrees : {0.0, 90.0, 179.0}) {
-      const Mat3 r = Eigen::AngleAxisd(degrees * M_PI / 180.0, axis).toRotationMatrix();
-      const Mat34 x = test::deform(rest, r, t);
-      // Force scale of a 1 % strain: E · area.
-      const double scale = 1e4 * 1.0;
-      EXPECT_LT(tet_force(data, kPaperBody, x).cwiseAbs().maxCoeff(), 1e-10 * scale) << degrees;
-      EXPECT_LT(tet_energy(data, kPaperBody, x), 1e-20 * scale) << degrees;
-    }
-  }
-}
-
-TEST(TetElement, AssembledTangentIsPositiveSemidefiniteWithSixRigidModes) {
-  for (const Sample& s : samples()) {
-    const Eigen::SelfAdjointEigenSolver<Mat12> eig(tet_stiffness(s.rest, kPaperBody, s.x));
-    const Eigen::Matrix<double, 12, 1> values = eig.eigenvalues();  // ascending
-    const double largest = values[11];
-    EXPECT_LT(values.head<6>().cwiseAbs().maxCoeff(), 1e-10 * largest) << s.kind;
-    EXPECT_GT(values[6], 1e-8 * largest) << s.kind;
-  }
-}
-
 TEST(TetElement, ForceSumsToZeroAndHasNoMoment) {
-  for (const Sample& s : samples()) {
+  for (const test::TetSample& s : test::tet_samples()) {
     const Mat34 f = tet_force(s.rest, kPaperBody, s.x);
     Vec3 moment = Vec3::Zero();
     for (int a = 0; a < 4; ++a) moment += s.x.col(a).cross(f.col(a));
@@ -225,7 +161,7 @@ TEST(TetElement, InvertedElementPushesBack) {
 }
 
 TEST(TetElement, PolarRotationIsProperAndStretchSymmetric) {
-  for (const Sample& s : samples()) {
+  for (const test::TetSample& s : test::tet_samples()) {
     const Mat3 f = tet_deformation_gradient(s.rest, s.x);
     const PolarRotation p = polar_rotation(f);
     EXPECT_LT((p.rotation.transpose() * p.rotation - Mat3::Identity()).norm(), 1e-13);

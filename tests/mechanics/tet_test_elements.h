@@ -1,5 +1,8 @@
 #pragma once
 // Random tetrahedra and deformations for the element tests, from seeded streams.
+#include <string>
+#include <vector>
+
 #include "common/random.h"
 #include "mechanics/tet_element.h"
 
@@ -20,5 +23,17 @@ Mat34 deform(const Mat34& rest, const Mat3& f, const Vec3& translation);
 /// 12-vector view of a 3×4 matrix (node-major), and back.
 inline Vec12 flatten(const Mat34& m) { return Eigen::Map<const Vec12>(m.data()); }
 inline Mat34 unflatten(const VecX& v) { return Eigen::Map<const Mat34>(v.data()); }
+
+/// A rest element and a deformed state of it, with the central-difference step for it.
+struct TetSample {
+  std::string kind;
+  TetRestData rest;
+  Mat34 x;
+  double step;  ///< finite-difference step [µm]
+};
+
+/// Twenty random elements of each kind (moderately deformed, nearly flat, inverted, slivers at
+/// rest deformed); every deformation also rotates and translates.
+std::vector<TetSample> tet_samples();
 
 }  // namespace filosim::test

@@ -1,12 +1,12 @@
 #pragma once
-// The exact reference solver of a small mixed LCP (lcp_problem.h), for tests: enumeration of
-// the active sets of the contact rows. For an active set A (all equality rows and some
-// contacts) the rows of A are solved as equations, W_AA λ_A = −q_A (rank-revealing, in the
-// scaled space where W̃ has unit diagonal, so redundant rows are fine), the others get λ = 0;
-// the set is a solution when the equations are consistent, λ ≥ 0 on its contacts and δ ≥ 0 on
-// the contacts left out. Sets are tried by increasing size, so the solution found first is a
-// basic one. δ is the same for every solution (the problem is a convex QP); λ need not be.
-// Cost: 2^contacts small dense solves: meant for ≲ 12 contacts.
+// The exact reference solver of a small mixed LCP (mechanics/lcp_problem.h), for tests: enumeration
+// of the active sets of the contact rows. For an active set A (all equality rows and some contacts)
+// the rows of A are solved as equations, W_AA λ_A = −q_A (rank-revealing, in the scaled space where
+// W̃ has unit diagonal, so redundant rows are fine), the others get λ = 0; the set is a solution
+// when the equations are consistent, λ ≥ 0 on its contacts and δ ≥ 0 on the contacts left out. Sets
+// are tried by increasing size, so the solution found first is a basic one. δ is the same for every
+// solution (the problem is a convex QP); λ need not be. Cost: 2^contacts small dense solves: meant
+// for ≲ 12 contacts.
 #include <vector>
 
 #include "common/types.h"

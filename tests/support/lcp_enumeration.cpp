@@ -1,4 +1,4 @@
-#include "mechanics/lcp_enumeration.h"
+#include "support/lcp_enumeration.h"
 
 #include <Eigen/QR>
 
