@@ -40,10 +40,11 @@ double hertz_force(double young, double poisson, double radius, double delta) {
 // scene with a residual of 3.6e-7 um), patches of up to 981 rows, 274 s. What made it pass: the
 // pairs found at the start of a step are kept through the free motion, in which these
 // undamped, quasi-static balls spring back into each other by their whole indentation
-// (sim/persisting_contacts.h; without it the surfaces sank 0.05 um into each other by
+// (collision/contact_set.h; without it the surfaces sank 0.05 um into each other by
 // δ = 0.14 um), each triangle keeps only its nearest pair, measured between the points that
-// face each other along the bisector of the normals (sim/contact_reduction.h,
-// sim/bisector_contacts.h), and the active rows are solved directly (mechanics/pgs_subspace.h).
+// face each other along the bisector of the normals (collision/contact.h,
+// collision/internal/nearest_pairs.h), and the active rows are solved directly
+// (mechanics/pgs_subspace.h).
 TEST(Hertz, TwoSpheresFollowTheHertzLaw) {
   const auto start = std::chrono::steady_clock::now();
   Scene scene = test::validation_scene("hertz_spheres.toml");

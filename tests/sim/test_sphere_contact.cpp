@@ -60,9 +60,9 @@ TEST(SphereContact, NoInterpenetrationAndASmoothlyRisingForce) {
     largest_jump = std::max(largest_jump, std::abs(samples[i].force_pn - samples[i - 1].force_pn));
   }
   // Settling is a drift of the mean; the rows' patch (each triangle's nearest partner,
-  // sim/contact_reduction.h) still changes as partners switch, which makes the force jitter
-  // while the mean stays (measured: a range of 3.1 % of the force over the last 20 steps, the
-  // mean drifting by 0.05 %).
+  // collision/internal/nearest_pairs.h) still changes as partners switch, which makes the force
+  // jitter while the mean stays (measured: a range of 3.1 % of the force over the last 20 steps,
+  // the mean drifting by 0.05 %).
   const auto mean_force = [&](std::size_t from, std::size_t to) {
     double sum = 0;
     for (std::size_t i = from; i < to; ++i) sum += samples[i].force_pn;
