@@ -47,21 +47,20 @@
 //   rules above are for two bodies, where either side may be the one a point is inside. Against
 //   a mesh face the closest points mislead: a point just under a face, beside the edge it shares
 //   with its neighbour (the diagonal of a box's side, say), has its closest point of the face on
-//   that edge, not directly behind, so its unsigned direction pulled it further in while the
-//   neighbour's row pushed it out, and the solver answered with cancelling impulses of 1e10 pN.
-//   So a face is a piece of the obstacle's surface wherever the primitive's core lies over or
-//   under it along its outward normal N: n = −N, gap = the core's lowest height above the
-//   face's plane within that overlap, minus the radius; not where that lowest point is less
-//   deep behind (or in front of) the plane of a face folding convexly away around it, since
-//   that side is then nearer and holds it with its own row. Beside the face the closest-point
-//   distance along its direction is the row instead, if smaller, only where the face's closest
-//   point is on a convex fold or a border of the surface and the core's closest point is outside
-//   the mesh there (in front of the face and beyond the neighbour across that rim): where a
-//   capsule's round meets a box's edge while its axis is over neither face. On a flat or concave
-//   rim the neighbour's plane covers the point, and such a row would push it sideways. Pairs with
-//   neither give no contact. Of a primitive's rows against one obstacle, those on one plane
-//   (coplanar faces) are one constraint: only the smallest gap is kept. A point behind a face is
-//   taken as inside, so parts of a mesh obstacle thinner than the alarm distance are not
+//   that edge, not directly behind, so its unsigned direction would pull it further in while the
+//   neighbour's row pushes it out. So a face is a piece of the obstacle's surface wherever the
+//   primitive's core lies over or under it along its outward normal N: n = −N, gap = the core's
+//   lowest height above the face's plane within that overlap, minus the radius; not where that
+//   lowest point is less deep behind (or in front of) the plane of a face folding convexly away
+//   around it, since that side is then nearer and holds it with its own row. Beside the face the
+//   closest-point distance along its direction is the row instead, if smaller, only where the
+//   face's closest point is on a convex fold or a border of the surface and the core's closest
+//   point is outside the mesh there (in front of the face and beyond the neighbour across that
+//   rim): where a capsule's round meets a box's edge while its axis is over neither face. On a flat
+//   or concave rim the neighbour's plane covers the point, and such a row would push it sideways.
+//   Pairs with neither give no contact. Of a primitive's rows against one obstacle, those on one
+//   plane (coplanar faces) are one constraint: only the smallest gap is kept. A point behind a face
+//   is taken as inside, so parts of a mesh obstacle thinner than the alarm distance are not
 //   supported.
 // Which pairs are reported: every pair of an enabled class whose unsigned surface distance is
 // below the alarm distance (of two body triangles: those that face each other along n) (planes:

@@ -5,10 +5,9 @@
 // triangles, or into hundreds for a finer mesh), and a primitive lying over several of them
 // gets a row from each (contact.h, "Mesh obstacles"): all along the same normal, against the
 // same plane, each at the primitive's lowest point over its own face. They are one constraint,
-// and the copies made W singular on the patch: on a box of 972 faces the rows of a pressed
-// sphere grew from 166 to 990 and projected Gauss–Seidel needed ten times the sweeps. The
-// binding copy is the one with the smallest gap (the primitive's lowest point over all of those
-// faces), so that one is kept.
+// and the copies make W singular on the patch and multiply the projected Gauss–Seidel sweeps.
+// The binding copy is the one with the smallest gap (the primitive's lowest point over all of
+// those faces), so that one is kept.
 #include <vector>
 
 #include "collision/contact.h"
