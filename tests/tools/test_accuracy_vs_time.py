@@ -84,6 +84,52 @@ class Measures(unittest.TestCase):
             o.NodeDistances(self.root / "a", self.root / "b")
 
 
+class ImageMeasures(unittest.TestCase):
+    def setUp(self):
+        self.root = pathlib.Path(ARGS.work) / "images"
+        shutil.rmtree(self.root, ignore_errors=True)
+
+    def write(self, run, folder, name, array):
+        import tifffile
+        path = self.root / run / folder / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tifffile.imwrite(path, array)
+
+    def test_relative_l2_of_identical_and_scaled_frames(self):
+        import numpy
+        import image_measures as m
+        frame = numpy.arange(2 * 3 * 4, dtype=numpy.uint16).reshape(2, 3, 4) + 100
+        for t in ("t000.tif", "t001.tif"):
+            self.write("a", "01", t, frame)
+            self.write("b", "01", t, 2 * frame)
+        self.assertEqual(m.relative_l2(self.root / "a", self.root / "a"), 0.0)
+        # ||a − 2a|| / ||2a|| = 1/2, over both frames together.
+        self.assertAlmostEqual(m.relative_l2(self.root / "a", self.root / "b"), 0.5, places=12)
+
+    def test_seg_of_identical_shifted_and_lost_objects(self):
+        import numpy
+        import image_measures as m
+        reference = numpy.zeros((1, 10, 10), dtype=numpy.uint16)
+        reference[0, 2:6, 2:6] = 1  # 16 voxels
+        reference[0, 7:9, 7:9] = 2  # 4 voxels
+        self.write("ref", "01_GT/SEG", "man_seg000.tif", reference)
+        self.assertEqual(m.seg(self.root / "ref", self.root / "ref"), 1.0)
+        shifted = numpy.zeros_like(reference)
+        shifted[0, 3:7, 2:6] = 5  # cell 1 moved by a row: 12 of its 16 voxels, union 20
+        shifted[0, 7, 7] = 6      # cell 2 covered by a quarter only: no match
+        self.write("run", "01_GT/SEG", "man_seg000.tif", shifted)
+        self.assertAlmostEqual(m.seg(self.root / "run", self.root / "ref"), (12 / 20 + 0) / 2,
+                               places=12)
+
+    def test_different_frames_are_refused(self):
+        import numpy
+        import image_measures as m
+        self.write("a", "01", "t000.tif", numpy.ones((1, 2, 2), dtype=numpy.uint16))
+        self.write("b", "01", "t001.tif", numpy.ones((1, 2, 2), dtype=numpy.uint16))
+        with self.assertRaises(ValueError):
+            m.relative_l2(self.root / "a", self.root / "b")
+
+
 class SceneEdit(unittest.TestCase):
     TEXT = ('format = 1\n[scene]\nname = "x" # a comment\n\n[solver]\ntolerance = 1e-6\n'
             'optics_like = [\n  "a",\n  "b",\n]\nthreads = 2\n[effects]\ntexture = true\n')
@@ -101,6 +147,22 @@ class SceneEdit(unittest.TestCase):
         self.assertEqual(tomllib.loads(out)["effects"], {"optics": [], "texture": True})
         out = set_key(out, "output", "meshes", "true")  # a new table
         self.assertTrue(tomllib.loads(out)["output"]["meshes"])
+
+    def test_inline_tables_of_every_cell(self):
+        from scene_edit import set_inline
+        text = ('[[cell]]\nbody = { center = [1, 2], roughness = { amplitude = "0.6 um" } }\n'
+                '[[cell.filopodium]]\nbody = { mesh_size = "3 um" }\n'
+                '[[cell]]\nbody = { radius = "3 um", mesh_size = "1 um" } # kept\n')
+        out = set_inline(text, "cell", "body", "mesh_size", '"0.5 um"')
+        cells = tomllib.loads(out)["cell"]
+        self.assertEqual([c["body"]["mesh_size"] for c in cells], ["0.5 um", "0.5 um"])
+        self.assertEqual(cells[0]["body"]["roughness"], {"amplitude": "0.6 um"})
+        self.assertEqual(cells[1]["body"]["radius"], "3 um")
+        # The filopodium's own table is not a cell's.
+        self.assertEqual(cells[0]["filopodium"][0]["body"]["mesh_size"], "3 um")
+        self.assertIn("# kept", out)
+        with self.assertRaises(ValueError):
+            set_inline(text, "cell", "filopodia", "segment_length", '"0.1 um"')
 
     def test_an_unreadable_result_is_refused(self):
         from scene_edit import set_key
@@ -141,7 +203,8 @@ class EndToEnd(unittest.TestCase):
             [sys.executable, str(source / "tools" / "accuracy_vs_time"),
              str(source / "scenes" / "examples" / "two_cells_touching.toml"), "-o", str(out),
              "-b", ARGS.build, "--quick", "--no-audit", "--threads", "1",
-             "--knobs", "pgs_tolerance,free_motion_tolerance,time_step,compliance"],
+             "--knobs", "pgs_tolerance,free_motion_tolerance,time_step,compliance,mesh_size,"
+             "particle_density"],
             capture_output=True, text=True)
         self.assertEqual(done.returncode, 0, done.stderr)
         with open(out / "accuracy-vs-time.csv", newline="") as f:
@@ -151,8 +214,10 @@ class EndToEnd(unittest.TestCase):
         per_knob = {}
         for r in rows:
             per_knob.setdefault(r["knob"], []).append(r)
-        self.assertEqual(sorted(per_knob), ["compliance", "free_motion_tolerance",
-                                            "pgs_tolerance", "time_step"])
+        self.assertEqual(sorted(per_knob), ["compliance", "free_motion_tolerance", "mesh_size",
+                                            "particle_density", "pgs_tolerance", "time_step"])
+        self.assertEqual({r["error_unit"] for r in per_knob["mesh_size"]}, {"1 - SEG"})
+        self.assertEqual({r["error_unit"] for r in per_knob["particle_density"]}, {"relative L2"})
         for knob, mine in per_knob.items():
             reference = [r for r in mine if r["is_reference"] == "True"]
             self.assertEqual(len(reference), 1, knob)
@@ -162,8 +227,9 @@ class EndToEnd(unittest.TestCase):
                 self.assertGreater(float(r["cost_seconds"]), 0.0)
             self.assertTrue((out / f"{knob}.png").stat().st_size > 1000)
         # A coarser time step moves the cells differently; the warped compliance spreads the
-        # contact differently: neither can be exactly the reference.
-        for knob in ("time_step", "compliance"):
+        # contact differently: neither can be exactly the reference. A coarser mesh makes other
+        # cell masks, fewer particles another texture.
+        for knob in ("time_step", "compliance", "mesh_size", "particle_density"):
             self.assertTrue(any(float(r["error"]) > 0 for r in per_knob[knob]), knob)
         report = (out / "accuracy-vs-time.md").read_text()
         for knob in per_knob:

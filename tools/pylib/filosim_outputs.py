@@ -68,9 +68,12 @@ def rms(values):
 
 class NodeDistances:
     """Distances between the nodes of two runs of one scene over every frame: bodies,
-    filopodium nodes and filopodium tips [um]."""
+    filopodium nodes and filopodium tips [um]. Runs whose meshes differ (another body mesh
+    size, another filopodium segment length) compare only what still corresponds: bodies=False
+    skips the body nodes, filopodium_nodes=False the filopodia's nodes but not their tips."""
 
-    def __init__(self, run_a, run_b):
+    def __init__(self, run_a, run_b, bodies=True, filopodium_nodes=True):
+        with_bodies = bodies
         self.bodies, self.filopodia, self.tips = [], [], []
         self.per_frame = []
         meshes_a, meshes_b = pathlib.Path(run_a) / "meshes", pathlib.Path(run_b) / "meshes"
@@ -78,10 +81,11 @@ class NodeDistances:
         if names_a != names_b:
             raise ValueError(f"{run_a} and {run_b} have different frames")
         for frame in names_a:
-            bodies = distances(points(meshes_a / f"cells_{frame}.vtu"),
-                               points(meshes_b / f"cells_{frame}.vtu"))
+            bodies = (distances(points(meshes_a / f"cells_{frame}.vtu"),
+                                points(meshes_b / f"cells_{frame}.vtu")) if with_bodies else [])
             fil_a, fil_b = meshes_a / f"filopodia_{frame}.vtp", meshes_b / f"filopodia_{frame}.vtp"
-            filopodia = distances(points(fil_a), points(fil_b)) if fil_a.exists() else []
+            filopodia = (distances(points(fil_a), points(fil_b))
+                         if fil_a.exists() and filopodium_nodes else [])
             tips = distances(line_ends(fil_a), line_ends(fil_b)) if fil_a.exists() else []
             self.bodies += bodies
             self.filopodia += filopodia
@@ -101,6 +105,13 @@ def mechanics_seconds(run):
     """The mechanics stages' seconds of a run (dynamics + detection + response)."""
     stages = run_json(run)["stages"]
     return sum(v["seconds"] for k, v in stages.items() if k.startswith("mechanics."))
+
+
+def image_seconds(run):
+    """The image stages' seconds of a run (texture, phantom, optics and the frames' output)."""
+    stages = run_json(run)["stages"]
+    return sum(v["seconds"] for k, v in stages.items()
+               if k.split(".")[0] in ("texture", "phantom", "optics") or k == "output.images")
 
 
 def mean_contact_force_pn(run):

@@ -55,3 +55,74 @@ def set_key(text, table, key, value):
     except tomllib.TOMLDecodeError as e:
         raise ValueError(f"setting {table}.{key} = {value} leaves the scene unreadable: {e}")
     return out
+
+
+def _inline_table_span(line, start):
+    """The index just past the `}` closing the inline table opened at line[start] == '{'."""
+    depth, quote = 0, None
+    for i in range(start, len(line)):
+        ch = line[i]
+        if quote:
+            if ch == quote:
+                quote = None
+        elif ch in "\"'":
+            quote = ch
+        elif ch in "[{":
+            depth += 1
+        elif ch in "]}":
+            depth -= 1
+            if depth == 0:
+                return i + 1
+    raise ValueError(f"an inline table that does not close on its line: {line.strip()}")
+
+
+def set_inline(text, array_table, key, subkey, value):
+    """`text` with `subkey = value` inside the one-line inline table `key = { ... }` of every
+    `[[array_table]]` entry that has that key (e.g. every cell's `body.mesh_size`), replacing
+    the subkey where it is set. Raises ValueError if no entry has the key or the result is not
+    TOML."""
+    lines = text.splitlines()
+    section = None
+    entry = re.compile(rf"^\s*{re.escape(key)}\s*=\s*\{{")
+    edited = 0
+    for i, line in enumerate(lines):
+        stripped = line.strip()
+        if stripped.startswith("["):
+            section = stripped
+            continue
+        if section != f"[[{array_table}]]" or not entry.match(line):
+            continue
+        open_at = line.index("{")
+        close_at = _inline_table_span(line, open_at)
+        inner = line[open_at + 1:close_at - 1]
+        # Top-level `subkey = ...` inside the table: up to the next top-level comma.
+        parts, depth, quote, current = [], 0, None, ""
+        for ch in inner:
+            if quote:
+                quote = None if ch == quote else quote
+            elif ch in "\"'":
+                quote = ch
+            elif ch in "[{":
+                depth += 1
+            elif ch in "]}":
+                depth -= 1
+            if ch == "," and depth == 0 and not quote:
+                parts.append(current)
+                current = ""
+            else:
+                current += ch
+        if current.strip():
+            parts.append(current)
+        kept = [p.strip() for p in parts if not re.match(rf"^\s*{re.escape(subkey)}\s*=", p)]
+        kept.append(f"{subkey} = {value}")
+        lines[i] = line[:open_at] + "{ " + ", ".join(kept) + " }" + line[close_at:]
+        edited += 1
+    if edited == 0:
+        raise ValueError(f"no [[{array_table}]] entry has an inline {key} = {{ ... }}")
+    out = "\n".join(lines) + "\n"
+    try:
+        tomllib.loads(out)
+    except tomllib.TOMLDecodeError as e:
+        raise ValueError(f"setting {array_table}.{key}.{subkey} = {value} leaves the scene "
+                         f"unreadable: {e}")
+    return out
