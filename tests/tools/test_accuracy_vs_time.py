@@ -194,6 +194,18 @@ class FailedSettings(unittest.TestCase):
         self.assertIn("no setting", tool.recommendation(rows, "k", 1e-3))
 
 
+class Repeats(unittest.TestCase):
+    def test_the_cost_is_the_median_of_the_repeats(self):
+        tool = load_tool()
+        runner = tool.Runner(pathlib.Path("build"), pathlib.Path("out"), 1, False, repeats=3)
+        seconds = {"a": 5.0, "a.repeat1": 1.0, "a.repeat2": 2.0, "b": 7.0}
+        runner.timed["a"] = ["a", "a.repeat1", "a.repeat2"]
+        self.assertEqual(runner.cost("a", seconds.get), 2.0)
+        self.assertEqual(runner.cost("b", seconds.get), 7.0)  # a run without repeats
+        runner.timed["a"].pop()
+        self.assertEqual(runner.cost("a", seconds.get), 3.0)  # even count: the middle two
+
+
 class EndToEnd(unittest.TestCase):
     def test_two_settings_per_knob_on_a_small_scene(self):
         out = pathlib.Path(ARGS.work) / "study"
