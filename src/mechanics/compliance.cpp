@@ -65,8 +65,17 @@ Compliance::Compliance(std::span<const ConstraintRow> rows, std::span<Component*
     PerComponent& pc = per_component_[c];
     pc.jacobian.resize(static_cast<Eigen::Index>(pc.rows.size()), components[c]->dof_count());
     pc.jacobian.setFromTriplets(entries[c].begin(), entries[c].end());
-    MatX block = h * components[c]->compliance(pc.jacobian);
-    blocks[t] = 0.5 * (block + block.transpose());
+    MatX& block = blocks[t];
+    block = components[c]->compliance(pc.jacobian);
+    // h times the mean of the block and its transpose, in place: the same bits as
+    // 0.5 (h B + (h B)ᵀ), as the sum of a pair does not depend on its order.
+    for (Eigen::Index j = 0; j < block.cols(); ++j) {
+      for (Eigen::Index i = 0; i <= j; ++i) {
+        const double mean = 0.5 * (h * block(i, j) + h * block(j, i));
+        block(i, j) = mean;
+        block(j, i) = mean;
+      }
+    }
   });
 
   w_ = scatter_blocks(blocks);
@@ -74,26 +83,39 @@ Compliance::Compliance(std::span<const ConstraintRow> rows, std::span<Component*
 
 SparseMatrix Compliance::scatter_blocks(const std::vector<MatX>& blocks) const {
   // Per global row: the components it touches (as indices into touched_, ascending) and its
-  // position among each one's rows.
+  // position among each one's rows, in CSR form (a vector per row was an allocation per row).
   struct Membership {
     int touched;
     Eigen::Index local;
   };
-  std::vector<std::vector<Membership>> member(static_cast<std::size_t>(row_count_));
+  const auto rows = static_cast<std::size_t>(row_count_);
+  std::vector<int> member_begin(rows + 1, 0);
+  std::size_t bound = 0;  // Σ m_c², at least W's nonzeros (each column a union of row lists)
+  for (const int c : touched_) {
+    const std::vector<Eigen::Index>& local = per_component_[c].rows;
+    for (const Eigen::Index i : local) ++member_begin[static_cast<std::size_t>(i) + 1];
+    bound += local.size() * local.size();
+  }
+  for (std::size_t i = 0; i < rows; ++i) member_begin[i + 1] += member_begin[i];
+  std::vector<Membership> member(static_cast<std::size_t>(member_begin[rows]));
+  std::vector<int> member_next(member_begin.begin(), member_begin.end() - 1);
   for (std::size_t t = 0; t < touched_.size(); ++t) {
     const std::vector<Eigen::Index>& local = per_component_[touched_[t]].rows;
     for (std::size_t l = 0; l < local.size(); ++l) {
-      member[static_cast<std::size_t>(local[l])].push_back(
-          {static_cast<int>(t), static_cast<Eigen::Index>(l)});
+      member[static_cast<std::size_t>(member_next[static_cast<std::size_t>(local[l])]++)] = {
+          static_cast<int>(t), static_cast<Eigen::Index>(l)};
     }
   }
   // Column j of W is the union of the row lists of j's components (each ascending), entries of
   // one row summed in component order: the same bits for any thread count. Built straight into
-  // compressed columns by merging those lists (a triplet list of every block entry, sorted and
-  // transposed, was a tenth of a crowded run; sorting each column, a twelfth of the response).
-  std::vector<int> outer(static_cast<std::size_t>(row_count_) + 1, 0);
-  std::vector<int> inner;
-  std::vector<double> values;
+  // W's compressed columns, reserved once, by merging those lists (a triplet list of every
+  // block entry, sorted and transposed, was a tenth of a crowded run; sorting each column, a
+  // twelfth of the response; growing separate arrays and copying them into W, 4 % of the
+  // compressed two-cell scene).
+  SparseMatrix w(row_count_, row_count_);
+  w.data().reserve(static_cast<Eigen::Index>(bound));
+  int* outer = w.outerIndexPtr();
+  outer[0] = 0;
   struct Cursor {
     const std::vector<Eigen::Index>* local;  // the component's rows, ascending
     const MatX* block;
@@ -103,7 +125,9 @@ SparseMatrix Compliance::scatter_blocks(const std::vector<MatX>& blocks) const {
   std::vector<Cursor> cursors;
   for (Eigen::Index j = 0; j < row_count_; ++j) {
     cursors.clear();
-    for (const Membership& m : member[static_cast<std::size_t>(j)]) {
+    for (int k = member_begin[static_cast<std::size_t>(j)];
+         k < member_begin[static_cast<std::size_t>(j) + 1]; ++k) {
+      const Membership& m = member[static_cast<std::size_t>(k)];
       cursors.push_back({&per_component_[touched_[m.touched]].rows,
                          &blocks[static_cast<std::size_t>(m.touched)], m.local, 0});
     }
@@ -120,14 +144,11 @@ SparseMatrix Compliance::scatter_blocks(const std::vector<MatX>& blocks) const {
           ++c.next;
         }
       }
-      inner.push_back(static_cast<int>(row));
-      values.push_back(sum);
+      w.data().append(sum, row);
     }
-    outer[static_cast<std::size_t>(j) + 1] = static_cast<int>(inner.size());
+    outer[j + 1] = static_cast<int>(w.data().size());
   }
-  return Eigen::Map<const SparseMatrix>(row_count_, row_count_,
-                                        static_cast<Eigen::Index>(inner.size()), outer.data(),
-                                        inner.data(), values.data());
+  return w;
 }
 
 const Compliance::PerComponent& Compliance::of(int component) const {

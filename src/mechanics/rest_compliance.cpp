@@ -22,6 +22,7 @@ void RestCompliance::factorize(const SparseUpper& rest_system) {
     throw NumericalError(std::string("the rest system matrix of a body cannot be factorised: ") +
                          to_string(status));
   }
+  factor_.keep_single_precision_factor();
   slot_.assign(static_cast<std::size_t>(rest_system.rows() / 3), -1);
   node_.clear();
   blocks_.resize(0, 0);
@@ -29,6 +30,11 @@ void RestCompliance::factorize(const SparseUpper& rest_system) {
 
 void RestCompliance::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const {
   factor_.solve(rhs, out);
+}
+
+void RestCompliance::approximate_solve(const Eigen::Ref<const VecX>& rhs,
+                                       Eigen::Ref<VecX> out) const {
+  factor_.single_precision_solve(rhs, out);
 }
 
 void RestCompliance::add_nodes(const std::vector<Eigen::Index>& free_nodes) {

@@ -47,6 +47,10 @@ class RestCompliance {
   /// out = A₀⁻¹ rhs (size() × k). Same concurrency rule as SparseCholesky::solve.
   void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const;
 
+  /// out ≈ A₀⁻¹ rhs through a float copy of the factor (SparseCholesky::
+  /// single_precision_solve): a preconditioner's application, not the compliance.
+  void approximate_solve(const Eigen::Ref<const VecX>& rhs, Eigen::Ref<VecX> out) const;
+
   /// H A₀⁻¹ Hᵀ (k × k, symmetric) for rows H (k × size()) from the cached node blocks; the
   /// nodes H touches that are not cached yet are added first, in the order they appear in H.
   MatX quadratic_form(const NodeGroupedRows& rows);

@@ -29,6 +29,10 @@ struct SparseCholesky::Cholmod {
   cholmod_dense* solution = nullptr;
   cholmod_dense* work_y = nullptr;
   cholmod_dense* work_e = nullptr;
+  // single_precision_solve(): L's values in float and the workspace (the permuted vector,
+  // then a gather buffer for the largest supernode's off-diagonal rows).
+  std::vector<float> values;
+  std::vector<float> work;
 
   Cholmod() {
     use_single_threaded_blas();
@@ -111,6 +115,7 @@ CholeskyStatus SparseCholesky::factorize(const SparseUpper& upper) {
   }
   serialize_openmp_regions_in_this_thread();
   cholmod_sparse a = view(upper);
+  cholmod_->values.clear();  // of the previous factor
   cholmod_factorize(&a, cholmod_->factor, &cholmod_->common);
   if (cholmod_->common.status == CHOLMOD_NOT_POSDEF) {
     return status_ = CholeskyStatus::not_positive_definite;
@@ -157,6 +162,61 @@ void SparseCholesky::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> o
   out = Eigen::Map<const MatX, 0, Eigen::OuterStride<>>(
       x, rhs.rows(), rhs.cols(),
       Eigen::OuterStride<>(static_cast<Eigen::Index>(cholmod_->solution->d)));
+}
+
+void SparseCholesky::keep_single_precision_factor() {
+  assert(status_ == CholeskyStatus::ok && cholmod_->factor->is_super);
+  const cholmod_factor& f = *cholmod_->factor;
+  const double* x = static_cast<const double*>(f.x);
+  cholmod_->values.assign(x, x + f.xsize);
+  cholmod_->work.assign(f.n + f.maxesize, 0.0F);
+}
+
+bool SparseCholesky::has_single_precision_factor() const { return !cholmod_->values.empty(); }
+
+void SparseCholesky::single_precision_solve(const Eigen::Ref<const VecX>& rhs,
+                                            Eigen::Ref<VecX> out) const {
+  assert(has_single_precision_factor() && rhs.size() == size_ && out.size() == size_);
+  // x = Pᵀ L⁻ᵀ L⁻¹ P b through L's supernodes (forward, then backward), as CHOLMOD's
+  // supernodal solve does, with L and the vectors in float.
+  using Block = Eigen::Map<const Eigen::MatrixXf, 0, Eigen::OuterStride<>>;
+  using Vector = Eigen::Map<Eigen::VectorXf>;
+  const cholmod_factor& f = *cholmod_->factor;
+  const int* super = static_cast<const int*>(f.super);
+  const int* pi = static_cast<const int*>(f.pi);
+  const int* px = static_cast<const int*>(f.px);
+  const int* s = static_cast<const int*>(f.s);
+  const int* perm = static_cast<const int*>(f.Perm);
+  const float* lx = cholmod_->values.data();
+  const auto n = static_cast<Eigen::Index>(size_);
+  float* y = cholmod_->work.data();
+  Vector g(y + n, static_cast<Eigen::Index>(f.maxesize));
+  for (Eigen::Index i = 0; i < n; ++i) y[i] = static_cast<float>(rhs[perm[i]]);
+  const auto nsuper = static_cast<int>(f.nsuper);
+  for (int k = 0; k < nsuper; ++k) {
+    const int k1 = super[k], nscol = super[k + 1] - k1;
+    const int nsrow = pi[k + 1] - pi[k], ne = nsrow - nscol;
+    const int* rows = s + pi[k] + nscol;
+    const Block l(lx + px[k], nsrow, nscol, Eigen::OuterStride<>(nsrow));
+    Vector x1(y + k1, nscol);
+    l.topRows(nscol).triangularView<Eigen::Lower>().solveInPlace(x1);
+    if (ne == 0) continue;
+    g.head(ne).noalias() = l.bottomRows(ne) * x1;
+    for (int i = 0; i < ne; ++i) y[rows[i]] -= g[i];
+  }
+  for (int k = nsuper - 1; k >= 0; --k) {
+    const int k1 = super[k], nscol = super[k + 1] - k1;
+    const int nsrow = pi[k + 1] - pi[k], ne = nsrow - nscol;
+    const int* rows = s + pi[k] + nscol;
+    const Block l(lx + px[k], nsrow, nscol, Eigen::OuterStride<>(nsrow));
+    Vector x1(y + k1, nscol);
+    if (ne > 0) {
+      for (int i = 0; i < ne; ++i) g[i] = y[rows[i]];
+      x1.noalias() -= l.bottomRows(ne).transpose() * g.head(ne);
+    }
+    l.topRows(nscol).triangularView<Eigen::Lower>().transpose().solveInPlace(x1);
+  }
+  for (Eigen::Index i = 0; i < n; ++i) out[perm[i]] = static_cast<double>(y[i]);
 }
 
 MatX SparseCholesky::inverse_quadratic_form(

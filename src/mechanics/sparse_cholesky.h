@@ -52,6 +52,16 @@ class SparseCholesky {
   void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const;
   VecX solve(const VecX& rhs) const;
 
+  /// Keeps a float copy of this factor for single_precision_solve() (until the next
+  /// factorize()). Needs status() == ok.
+  void keep_single_precision_factor();
+  bool has_single_precision_factor() const;
+  /// out ≈ A⁻¹ rhs for one right-hand side, with the factor and the substitutions in float:
+  /// half the memory traffic of solve(), which streams L twice, and twice the SIMD width; its
+  /// relative error is about cond(A) times float's rounding (6e-8). For a preconditioner, not
+  /// where A⁻¹ itself is wanted. Same concurrency rule as solve().
+  void single_precision_solve(const Eigen::Ref<const VecX>& rhs, Eigen::Ref<VecX> out) const;
+
   /// B A⁻¹ Bᵀ (k × k) for sparse rows B (k × size()). With the supernodal factor P A Pᵀ = L Lᵀ
   /// this is Yᵀ Y with Y = L⁻¹ P Bᵀ: one triangular substitution instead of two, and exactly
   /// symmetric. Same concurrency rule as solve().

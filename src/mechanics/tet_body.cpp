@@ -215,6 +215,14 @@ void TetBody::warped_solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> o
   rotate_free(out, /*transpose=*/false);
 }
 
+void TetBody::warped_precondition(const VecX& r, VecX& out) const {
+  VecX rotated = r;
+  rotate_free(rotated, /*transpose=*/true);
+  out.resize(r.size());
+  rest_compliance_.approximate_solve(rotated, out);
+  rotate_free(out, /*transpose=*/false);
+}
+
 StepStatus TetBody::solve_free_motion(const VecX& b_free, VecX& dv_free) {
   const auto factor_and_solve = [&]() {
     const CholeskyStatus factor_status = cholesky_.factorize(system_.matrix());
@@ -227,7 +235,13 @@ StepStatus TetBody::solve_free_motion(const VecX& b_free, VecX& dv_free) {
   last_iterations_ = 0;
   last_factorized_ = false;
   if (compliance_mode_ == ComplianceMode::exact) return factor_and_solve();
-  // Ã⁻¹ preconditions this step's A (see the header). The start: the last two steps' Δv
+  // Ã⁻¹ preconditions this step's A (see the header), applied through a float copy of the
+  // rest factor: its substitutions, which stream L twice, were more than half of the free
+  // motion and take 0.6–0.7 of the time in float. Their relative error (3e-7 on a ball like
+  // the paper's bodies) is far below the preconditioner's own misfit (element against node
+  // rotations): the paper scenes take the same iterations, and the stopping rule's rᵀ P⁻¹ r
+  // reads the float operator as P. The compliance and the correction keep the double factor,
+  // so the constraints still hold for the correction applied. The start: the last two steps' Δv
   // extrapolated linearly (Δv changes smoothly from step to step; measured on
   // scenes/validation/accuracy_two_cells.toml at 1e-5: 2.85 iterations per body and step
   // against 3.10 from the last Δv alone).
@@ -238,11 +252,8 @@ StepStatus TetBody::solve_free_motion(const VecX& b_free, VecX& dv_free) {
   }
   const PcgResult pcg =
       solve_pcg([&](const VecX& v, VecX& out) { out = a.selfadjointView<Eigen::Upper>() * v; },
-                [&](const VecX& r, VecX& out) {
-                  out.resize(r.size());
-                  warped_solve(r, out);
-                },
-                b_free, dv_free, free_motion_tolerance_, free_motion_max_iterations);
+                [&](const VecX& r, VecX& out) { warped_precondition(r, out); }, b_free, dv_free,
+                free_motion_tolerance_, free_motion_max_iterations);
   last_iterations_ = pcg.iterations;
   if (!pcg.converged) {
     const StepStatus direct = factor_and_solve();

@@ -16,7 +16,8 @@
 //   Ã⁻¹ Hᵀ λ, so the constraints are met exactly for the correction applied; what differs from
 //   exact is how the correction spreads through the body (Saupin, Duriez & Cotin 2008). The
 //   free motion is still the exact implicit step with this step's A, solved by conjugate
-//   gradients preconditioned with Ã⁻¹ to a relative error (energy norm) of
+//   gradients preconditioned with Ã⁻¹ (through a float copy of A₀'s factor: a preconditioner
+//   needs no more) to a relative error (energy norm) of
 //   TetBodySettings::free_motion_tolerance, started from the last two steps' Δv extrapolated:
 //   A and Ã differ only where element rotations differ from their nodes', so a few iterations
 //   suffice (about 3 on average in the paper's two-cell scene at 1e-5). If they have not
@@ -153,6 +154,8 @@ class TetBody final : public Component {
   void update_node_rotations();          // warped: node_rotations_ from state_.polar
   // warped: out = Ã⁻¹ rhs = R A₀⁻¹ Rᵀ rhs over the free DoFs, column by column.
   void warped_solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const;
+  // warped: the free motion's preconditioner, out ≈ Ã⁻¹ r through the rest factor in float.
+  void warped_precondition(const VecX& r, VecX& out) const;
   void rotate_free(Eigen::Ref<MatX> v, bool transpose) const;  // v ← R v or Rᵀ v
   StepStatus solve_free_motion(const VecX& b_free, VecX& dv_free);
   void set_free_part(const VecX& free, VecX& full) const;  // dof_count() -> 3n, core untouched

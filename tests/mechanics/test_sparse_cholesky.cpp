@@ -76,6 +76,34 @@ TEST(SparseCholesky, SolvesManyRightHandSidesLikeADenseFactorisation) {
             1e-12 * x.col(4).cwiseAbs().maxCoeff());
 }
 
+TEST(SparseCholesky, SinglePrecisionSolveIsTheSolveToFloatRounding) {
+  // A shift of 1e-3 makes the grid Laplacian's condition number about 1e4, so float rounding
+  // (6e-8) of the factor and the substitutions leaves a relative error of about 1e-4 at most.
+  RandomStream random = RandomStream(6).child("cholesky_single");
+  const Eigen::SparseMatrix<double> a = grid_matrix(10, 1e-3, random);
+  const Eigen::SparseMatrix<double> b = grid_matrix(10, 2.0, random);  // same pattern
+  SparseCholesky cholesky;
+  cholesky.analyze(upper_of(a));
+  ASSERT_EQ(cholesky.factorize(upper_of(a)), CholeskyStatus::ok);
+  EXPECT_FALSE(cholesky.has_single_precision_factor());
+  cholesky.keep_single_precision_factor();
+  ASSERT_TRUE(cholesky.has_single_precision_factor());
+  VecX rhs(a.rows());
+  for (Eigen::Index i = 0; i < rhs.size(); ++i) rhs[i] = random.normal();
+  const VecX exact = cholesky.solve(rhs);
+  VecX approximate(a.rows());
+  cholesky.single_precision_solve(rhs, approximate);
+  const double error = (approximate - exact).norm() / exact.norm();
+  EXPECT_LT(error, 1e-4);
+  EXPECT_GT(error, 1e-12);  // float: not the double solve under another name
+  // A new factorisation drops the copy of the old one (it would be another matrix's inverse).
+  ASSERT_EQ(cholesky.factorize(upper_of(b)), CholeskyStatus::ok);
+  EXPECT_FALSE(cholesky.has_single_precision_factor());
+  cholesky.keep_single_precision_factor();
+  cholesky.single_precision_solve(rhs, approximate);
+  EXPECT_LT((b * approximate - rhs).norm(), 1e-5 * rhs.norm());
+}
+
 TEST(SparseCholesky, InverseQuadraticFormEqualsTheDenseOne) {
   // Constraint-like rows: a few entries each, some sharing columns, one row repeated, so the
   // permuted scatter must add coincident entries and the form is only semidefinite.
