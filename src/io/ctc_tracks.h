@@ -30,6 +30,12 @@ class TrackBook {
   /// man_track.txt: one "L B E P" line per track, in label order.
   std::string man_track_text() const;
 
+  /// Visits the book's state, for a checkpoint (common/state_archive.h).
+  template <class Archive>
+  void persist_run_state(Archive& archive) {
+    archive(cells_)(next_label_)(last_frame_)(current_)(previous_)(tracks_);
+  }
+
  private:
   int cells_;
   int next_label_;

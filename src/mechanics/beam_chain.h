@@ -93,6 +93,16 @@ class BeamChain final : public Component {
   const BlockTridiagonal& system_matrix() const { return system_; }
   StepStatus factorization_status() const { return factor_.status(); }
 
+  // ---- Run state: checkpoint and resume (common/state_archive.h) --------------------------
+  /// Visits the state carried from one step to the next, as stored (set_state() normalises
+  /// the rotations, which a bit-for-bit restore must not): positions, rotations, velocities,
+  /// loads and the last step's h. A and its factor are made again by every free_motion().
+  template <class Archive>
+  void persist_run_state(Archive& archive) {
+    archive(positions_)(rotations_)(velocities_)(loads_)(step_);
+  }
+  // ---- end of run state --------------------------------------------------------------------
+
  private:
   BeamElementState element_state(Eigen::Index e) const;
   /// Elastic energy; K (Gauss–Newton) and f_el when asked for.

@@ -23,6 +23,14 @@ class ImpulseMemory {
   void clear() { last_.clear(); }
   std::size_t size() const { return last_.size(); }
 
+  // ---- Run state: checkpoint and resume (common/state_archive.h) --------------------------
+  /// Visits the remembered impulses (lookups by key do not depend on the map's order).
+  template <class Archive>
+  void persist_run_state(Archive& archive) {
+    archive(last_);
+  }
+  // ---- end of run state --------------------------------------------------------------------
+
  private:
   std::unordered_map<ConstraintKey, double, ConstraintKeyHash> last_;
 };

@@ -59,6 +59,22 @@ class RestCompliance {
   /// How many free nodes have their blocks cached.
   Eigen::Index cached_nodes() const { return static_cast<Eigen::Index>(node_.size()); }
 
+  // ---- Run state: checkpoint and resume (common/state_archive.h) --------------------------
+  /// Visits the cache (which nodes, in which slots, their blocks): the order it grew in decides
+  /// which of a pair's columns gave its block, so a resumed run keeps it rather than growing it
+  /// again. Only the used part of the blocks is saved (the capacity holds no values). A₀'s
+  /// factor is made again by factorize() and is not part of it.
+  template <class Archive>
+  void persist_run_state(Archive& archive) {
+    archive(slot_)(node_);
+    MatX used;
+    if constexpr (!Archive::reads)
+      used = blocks_.topLeftCorner(3 * cached_nodes(), 3 * cached_nodes());
+    archive(used);
+    if constexpr (Archive::reads) blocks_ = std::move(used);
+  }
+  // ---- end of run state --------------------------------------------------------------------
+
  private:
   void add_nodes(const std::vector<Eigen::Index>& free_nodes);
 

@@ -134,6 +134,20 @@ class TetBody final : public Component {
   bool last_free_motion_factorized() const { return last_factorized_; }
   Eigen::Index rest_compliance_nodes() const { return rest_compliance_.cached_nodes(); }
 
+  // ---- Run state: checkpoint and resume (common/state_archive.h) --------------------------
+  /// Visits what carries over from one step to the next and is not recomputed from it at the
+  /// next step's start: positions, velocities, the drivers' last targets and reactions, the
+  /// last step's h and β, the warped mode's extrapolation start and rest compliance cache. The
+  /// element state is a function of the positions and is evaluated again after a restore.
+  template <class Archive>
+  void persist_run_state(Archive& archive) {
+    archive(positions_)(velocities_)(external_forces_)(core_targets_)(core_reaction_impulses_);
+    archive(last_step_s_)(last_beta_)(last_iterations_)(last_factorized_);
+    archive(last_free_velocity_change_)(earlier_free_velocity_change_)(rest_compliance_);
+    if constexpr (Archive::reads) state_current_ = false;
+  }
+  // ---- end of run state --------------------------------------------------------------------
+
  private:
   // Per tetrahedron at some positions: rotation, rotated shape gradients, nodal forces.
   struct ElementState {

@@ -30,6 +30,11 @@ class StageClock {
     stats_[name] = StageStats{calls, seconds};
   }
   const std::map<std::string, StageStats>& stats() const { return stats_; }
+  /// Visits every stage's figures, for a checkpoint (common/state_archive.h).
+  template <class Archive>
+  void persist_run_state(Archive& archive) {
+    archive(stats_);
+  }
 
  private:
   std::map<std::string, StageStats> stats_;

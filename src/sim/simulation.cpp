@@ -11,6 +11,7 @@
 #include "common/error.h"
 #include "common/log.h"
 #include "common/random.h"
+#include "common/state_archive.h"
 #include "common/stopwatch.h"
 #include "mechanics/compliance.h"
 #include "mechanics/constraint_warm_start.h"
@@ -34,6 +35,16 @@ struct Simulation::Impl {
   void respond();
   void finish_record();
   std::string cells_of(const std::vector<int>& components) const;
+  // What carries over from one step to the next: the step count and totals, the warm start,
+  // the one-time warnings and every component's state. The contact set, the motion guard and
+  // the drivers are taken afresh at every step's start; the step's rows and contacts are
+  // only read before the next step.
+  template <class Archive>
+  void persist_run_state(Archive& archive) {
+    archive(step)(totals)(memory)(warned_infeasible)(warned_unconverged);
+    for (int c = 0; c < model.body_count(); ++c) archive(model.body(c));
+    for (int f = 0; f < model.chain_count(); ++f) archive(model.chain(f));
+  }
 
   const Scene& scene;
   const Geometry& geometry;
@@ -340,6 +351,9 @@ Relaxation Simulation::relaxation() const { return filosim::relaxation(impl_->mo
 VecX Simulation::von_mises_stress(int cell_index) const {
   return impl_->model.body(cell_index).von_mises_stress();
 }
+
+void Simulation::save_run_state(StateWriter& out) const { out(*impl_); }
+void Simulation::restore_run_state(StateReader& in) { in(*impl_); }
 
 bool Simulation::has_detection() const { return impl_->contact_set != nullptr; }
 bool Simulation::has_response() const { return !impl_->roots.empty() || has_detection(); }

@@ -22,6 +22,9 @@
 
 namespace filosim {
 
+class StateReader;
+class StateWriter;
+
 class Simulation {
  public:
   Simulation(const Scene& scene, const Geometry& geometry);
@@ -53,6 +56,12 @@ class Simulation {
   /// Whether any stage of the constraint layer exists (rows can occur).
   bool has_response() const;
   bool has_detection() const;
+
+  /// The state a resumed run continues from (docs/outputs.md, "Checkpoints and --resume";
+  /// common/state_archive.h): saved between steps, restored into a Simulation made from the
+  /// same scene and geometry, which then steps bit for bit as the saved one would have.
+  void save_run_state(StateWriter& out) const;
+  void restore_run_state(StateReader& in);
 
  private:
   struct Impl;
