@@ -26,7 +26,7 @@ const char* kUsage =
     R"(filosim: synthetic 3D time-lapse microscopy of interacting motile cells with filopodia
 
 usage:
-  filosim run SCENE -o OUT [--threads N] [--engine fem|rigid] [--force] [--quiet]
+  filosim run SCENE -o OUT [--threads N] [--engine fem|rigid] [--force | --resume] [--quiet]
                                                      simulate SCENE, write the outputs into OUT
   filosim compare SCENE -o OUT [--threads N] [--force]
                                                      run SCENE with both engines, compare them
@@ -37,7 +37,8 @@ usage:
 exit codes:
   0    success
   1    runtime failure (numerical trouble, I/O error)
-  2    bad input (scene, mesh or PSF file, command-line arguments)
+  2    bad input (scene, mesh or PSF file, command-line arguments; OUT refused, nothing to
+       resume)
   130  interrupted (Ctrl-C, SIGINT); every file written so far is complete
   143  stopped by SIGTERM; every file written so far is complete
 
@@ -50,16 +51,20 @@ struct Command {
 };
 
 // The commands that write an output folder (run, compare) share their options; run alone
-// picks the engine, as compare runs both.
-Command writing_command(const char* usage, const char* output_help, bool engine_option) {
+// picks the engine, as compare runs both, and resumes a stopped run.
+Command writing_command(const char* usage, const char* output_help, bool run_options) {
   Command c{po::options_description(usage), {}};
   auto add = c.options.add_options();
   add("scene", po::value<std::string>()->required(), "the scene file (TOML)")(
       "output,o", po::value<std::string>()->required(), output_help)(
       "threads", po::value<int>(), "worker threads, 0 = all cores (default: solver.threads)");
-  if (engine_option) {
+  if (run_options) {
     add("engine", po::value<std::string>(),
         "mechanics engine, fem or rigid (default: solver.engine)");
+    add("resume", po::bool_switch(),
+        "continue the stopped run in OUT from its last checkpoint (its last complete frame); "
+        "the outputs are those of an uninterrupted run. Same scene and filosim version only; "
+        "not with --force, not for engine rigid");
   }
   add("force", po::bool_switch(),
       "replace OUT also when it holds a filosim output that did not finish (a killed run); "
@@ -115,6 +120,7 @@ filosim::RunOptions run_options(const po::variables_map& vm) {
   }
   options.progress = !vm["quiet"].as<bool>() && filosim::Progress::stderr_is_terminal();
   options.force = vm["force"].as<bool>();
+  options.resume = vm.count("resume") && vm["resume"].as<bool>();
   return options;
 }
 

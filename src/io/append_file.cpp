@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 namespace filosim {
 namespace {
@@ -20,6 +21,21 @@ AppendFile::AppendFile(std::filesystem::path path) : path_(std::move(path)) {
   if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) fail("cannot create", path_, errno);
+}
+
+AppendFile::AppendFile(std::filesystem::path path, long long keep_bytes)
+    : path_(std::move(path)), size_(keep_bytes) {
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd_ < 0) fail("cannot open", path_, errno);
+  const off_t end = ::lseek(fd_, 0, SEEK_END);
+  if (end < 0) fail("cannot read the length of", path_, errno);
+  if (end < keep_bytes) {
+    throw std::runtime_error(path_.string() + " is shorter (" + std::to_string(end) +
+                             " bytes) than when its run was saved (" + std::to_string(keep_bytes) +
+                             " bytes)");
+  }
+  if (::ftruncate(fd_, keep_bytes) != 0) fail("cannot cut", path_, errno);
+  if (::lseek(fd_, keep_bytes, SEEK_SET) < 0) fail("cannot seek in", path_, errno);
 }
 
 AppendFile::~AppendFile() {

@@ -13,6 +13,10 @@ class AppendFile {
  public:
   /// Creates `path` (and its parent folders), or empties it if it exists.
   explicit AppendFile(std::filesystem::path path);
+  /// Continues `path` (a resumed run, docs/outputs.md): keeps its first `keep_bytes` bytes and
+  /// cuts off the rest, what the run being resumed added after its checkpoint. Throws
+  /// std::runtime_error naming the file when it is missing, shorter, or cannot be written.
+  AppendFile(std::filesystem::path path, long long keep_bytes);
   ~AppendFile();
   AppendFile(const AppendFile&) = delete;
   AppendFile& operator=(const AppendFile&) = delete;
@@ -25,6 +29,8 @@ class AppendFile {
   void close();
   bool is_open() const { return fd_ >= 0; }
   const std::filesystem::path& path() const { return path_; }
+  /// Bytes of complete blocks: the file's length.
+  long long size() const { return size_; }
 
  private:
   std::filesystem::path path_;

@@ -1,7 +1,8 @@
 filosim_add_module(pipeline
   SOURCES compare.cpp output_folder.cpp provenance.cpp run.cpp stage_plan.cpp
-          internal/compare_report.cpp internal/engine_recorder.cpp internal/fem_engine.cpp
-          internal/image_sink.cpp internal/label_sink.cpp internal/line_plot.cpp
+          internal/checkpoint.cpp internal/compare_report.cpp internal/engine_recorder.cpp
+          internal/fem_engine.cpp internal/image_sink.cpp internal/label_sink.cpp
+          internal/line_plot.cpp
           internal/mechanics_engine.cpp internal/mechanics_log.cpp internal/mesh_sink.cpp
           internal/previews.cpp internal/rigid_engine.cpp internal/run_report.cpp
   PUBLIC_DEPS filosim::scene filosim::io filosim::geometry

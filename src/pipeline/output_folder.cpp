@@ -61,6 +61,24 @@ void check_output_folder(const fs::path& out, bool force, const char* report) {
                   (force ? " (--force replaces only a folder that filosim wrote)" : ""));
 }
 
+void check_resumable_folder(const fs::path& out) {
+  if (!fs::is_directory(out) || !fs::exists(out / kOutputFolderMarker)) {
+    refuse(out, std::string("nothing to resume: the output folder is not a filosim output (no ") +
+                    kOutputFolderMarker + ")");
+  }
+  check_writable(out, out);
+}
+
+void remove_temporaries(const fs::path& out) {
+  std::vector<fs::path> temporaries;
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name.front() == '.' && name.find(".tmp") != std::string::npos)
+      temporaries.push_back(entry.path());
+  }
+  for (const fs::path& p : temporaries) fs::remove(p);
+}
+
 void mark_output_folder(const fs::path& out) {
   fs::create_directories(out);
   write_file_atomically(out / kOutputFolderMarker, [](std::ostream& o) {

@@ -22,6 +22,15 @@ void check_output_folder(const std::filesystem::path& out, bool force,
 /// Creates `out` if need be and writes the marker into it.
 void mark_output_folder(const std::filesystem::path& out);
 
+/// Checks, changing nothing, that `out` can be resumed into (filosim run --resume): a folder
+/// with the marker that can be written. Throws InputError (`out` is not a filosim output
+/// folder) or std::runtime_error (it cannot be written) otherwise.
+void check_resumable_folder(const std::filesystem::path& out);
+
+/// Removes the hidden temporary files that a kill left in `out` and its subfolders (files
+/// being written when the process died, io/atomic_file.h): a resumed run writes them anew.
+void remove_temporaries(const std::filesystem::path& out);
+
 /// Makes `out` ready: creates it or empties it (after check_output_folder), and writes the
 /// marker first, so that whatever stops the run later leaves a folder recognised as filosim's.
 void prepare_output_folder(const std::filesystem::path& out, bool force,

@@ -16,12 +16,18 @@ struct RunOptions {
   /// Replace the output folder also when it holds a filosim output that did not finish (a
   /// killed run): any folder with filosim's marker (docs/outputs.md), never another.
   bool force = false;
+  /// Continue the stopped run in the output folder from its checkpoint (docs/outputs.md,
+  /// "Checkpoints and --resume"); excludes `force`.
+  bool resume = false;
 };
 
 /// Builds the geometry (input errors surface here, before anything is written), prepares the
 /// output folder and runs every planned stage. Throws InputError for bad input (nothing is
 /// written then), NumericalError or std::runtime_error for failures, Interrupted on Ctrl-C
-/// (the files written so far are complete).
+/// (the files written so far are complete). With options.resume, the run continues from the
+/// checkpoint in the output folder and the outputs are those of an uninterrupted run; an
+/// InputError (before anything is built) when there is nothing to resume or the checkpoint
+/// belongs to another scene or program.
 void run_pipeline(const Scene& scene, const RunOptions& options);
 
 /// `filosim compare`: runs the scene with both engines (solver.engine = "fem" and "rigid") into

@@ -2,17 +2,21 @@
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/info.h>
 
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <utility>
 
 #include "collision/contact_vtk.h"
 #include "collision/start_clearance.h"
+#include "common/error.h"
 #include "common/interrupt.h"
 #include "common/log.h"
 #include "common/progress.h"
+#include "common/state_archive.h"
 #include "geometry/build_geometry.h"
 #include "io/atomic_file.h"
+#include "pipeline/internal/checkpoint.h"
 #include "pipeline/internal/image_sink.h"
 #include "pipeline/internal/label_sink.h"
 #include "pipeline/internal/mechanics_engine.h"
@@ -25,19 +29,60 @@
 #include "pipeline/pipeline.h"
 #include "pipeline/stage_plan.h"
 #include "scene/writer.h"
+#include "sim/simulation.h"
 
 namespace filosim {
 namespace {
 
 using namespace pipeline_internal;
 
+// The checkpoint that options.output_folder holds for a run of `scene` (docs/outputs.md,
+// "Checkpoints and --resume"); InputError, saying why, when there is nothing to resume.
+Checkpoint resumable_checkpoint(const Scene& scene, const RunOptions& options) {
+  const std::filesystem::path& out = options.output_folder;
+  const auto refuse = [&](const std::string& why) {
+    throw InputError({out.string(), 0, 0, ""}, why);
+  };
+  if (options.force) {
+    refuse(
+        "--resume and --force exclude each other: --resume continues the run in the folder, "
+        "--force replaces it");
+  }
+  if (scene.solver.engine == Engine::rigid) {
+    refuse(
+        "--resume is not available with solver.engine = \"rigid\": Bullet's solver keeps "
+        "state (contact manifolds, warm-started constraints) that cannot be saved, so a "
+        "resumed run would differ from an uninterrupted one");
+  }
+  check_resumable_folder(out);
+  if (std::filesystem::exists(out / "run.json")) {
+    std::ifstream in(out / "run.json");
+    const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+    if (!report.is_discarded() && report.value("complete", false)) {
+      refuse("nothing to resume: the run in the folder finished (run.json says complete)");
+    }
+  }
+  std::optional<Checkpoint> checkpoint = read_checkpoint(out);
+  if (!checkpoint) {
+    refuse(
+        "nothing to resume: the folder holds no checkpoint (the run stopped before its first "
+        "frame was written); --force starts it anew");
+  }
+  check_same_run(*checkpoint, RunIdentity::of(scene), scene, out);
+  return std::move(*checkpoint);
+}
+
 // The stages of one run, built from the plan: a stage that is not planned is never made.
 class Run {
  public:
-  Run(const Scene& scene, const RunOptions& options, int threads, RunObserver* observer);
+  /// `resume`: the checkpoint to continue from (null: a new run).
+  Run(const Scene& scene, const RunOptions& options, int threads, RunObserver* observer,
+      const Checkpoint* resume);
   void execute();
 
  private:
+  void restore(const Checkpoint& checkpoint);
+  void save_checkpoint(int frame);
   void advance_to(int frame);
   Frame frame(int index) const;
   void consume(const Frame& frame);
@@ -61,9 +106,12 @@ class Run {
   std::unique_ptr<ImageSink> images_;
   std::unique_ptr<MeshSink> meshes_;
   std::unique_ptr<Progress> progress_;
+  RunIdentity identity_;
+  int first_frame_ = 0;  // after a resume: the frame after the checkpoint's
 };
 
-Run::Run(const Scene& scene, const RunOptions& options, int threads, RunObserver* observer)
+Run::Run(const Scene& scene, const RunOptions& options, int threads, RunObserver* observer,
+         const Checkpoint* resume)
     : scene_(scene),
       options_(options),
       threads_(threads),
@@ -89,11 +137,51 @@ Run::Run(const Scene& scene, const RunOptions& options, int threads, RunObserver
   // Ctrl-C while the geometry was built: stop before anything is written.
   check_interrupt();
   // Everything that can reject the input has run: only now is anything written.
-  prepare_output_folder(options.output_folder, options.force);
-  write_file_atomically(options.output_folder / "scene.resolved.toml",
-                        [&](std::ostream& o) { o << write_resolved_scene(scene); });
-  if (sim_) log_ = std::make_unique<MechanicsLog>(*context_, scene.effects.collisions.any());
+  if (resume) {
+    remove_temporaries(options.output_folder);
+    restore(*resume);
+  } else {
+    prepare_output_folder(options.output_folder, options.force);
+    write_file_atomically(options.output_folder / "scene.resolved.toml",
+                          [&](std::ostream& o) { o << write_resolved_scene(scene); });
+    if (sim_) log_ = std::make_unique<MechanicsLog>(*context_, scene.effects.collisions.any());
+  }
   progress_ = std::make_unique<Progress>("filosim", scene.info.frames, options.progress);
+  identity_ = resume ? resume->identity : RunIdentity::of(scene);
+}
+
+// The run state, in the order save_checkpoint writes it: the logs' lengths first, as the log
+// is opened with them.
+void Run::restore(const Checkpoint& checkpoint) {
+  StateReader in(checkpoint.state);
+  MechanicsLog::Lengths lengths;
+  in(lengths.steps)(lengths.contacts)(clock_);
+  if (sim_) {
+    log_ = std::make_unique<MechanicsLog>(*context_, scene_.effects.collisions.any(), lengths);
+    sim_->resumable()->restore_run_state(in);
+  }
+  if (labels_) labels_->restore_run_state(in);
+  if (images_) images_->restore_run_state(in);
+  if (meshes_) meshes_->restore_run_state(in);
+  if (!in.at_end()) {
+    throw InputError({checkpoint_file(options_.output_folder).string(), 0, 0, ""},
+                     "the checkpoint holds more than this scene's run state");
+  }
+  first_frame_ = checkpoint.frame + 1;
+}
+
+// After every frame (docs/outputs.md, "Checkpoints and --resume"); a run whose engine cannot be
+// resumed exactly (rigid) writes none.
+void Run::save_checkpoint(int frame) {
+  if (sim_ && !sim_->resumable()) return;
+  StateWriter out;
+  const MechanicsLog::Lengths lengths = log_ ? log_->lengths() : MechanicsLog::Lengths{};
+  out(lengths.steps)(lengths.contacts)(clock_);
+  if (sim_) sim_->resumable()->save_run_state(out);
+  if (labels_) labels_->save_run_state(out);
+  if (images_) images_->save_run_state(out);
+  if (meshes_) meshes_->save_run_state(out);
+  write_checkpoint(options_.output_folder, {identity_, frame, out.bytes()});
 }
 
 void Run::advance_to(int index) {
@@ -140,13 +228,14 @@ void Run::consume(const Frame& f) {
 }
 
 void Run::execute() {
-  int done = 0;
+  int done = first_frame_;
   bool files_closed = false;
   try {
-    for (int k = 0; k < scene_.info.frames; ++k) {
+    for (int k = first_frame_; k < scene_.info.frames; ++k) {
       check_interrupt();
       advance_to(k);
       consume(frame(k));
+      save_checkpoint(k);
       done = k + 1;
       progress_->update(done);
     }
@@ -165,6 +254,8 @@ void Run::execute() {
   }
   progress_->finish();
   write_report(true, done, nlohmann::json::object());
+  // A finished run needs no checkpoint: run.json says it is complete.
+  std::filesystem::remove_all(options_.output_folder / "checkpoint");
 }
 
 // The files that cover the whole run (steps.csv and contacts.csv, which grow frame by frame,
@@ -246,13 +337,18 @@ void run_pipeline(const Scene& scene, const RunOptions& options) {
 
 void pipeline_internal::run_scene(const Scene& scene, const RunOptions& options,
                                   RunObserver* observer) {
-  // A bad -o is bad input: said now, not after the geometry is built.
-  check_output_folder(options.output_folder, options.force);
+  // A bad -o, or nothing to resume, is bad input: said now, not after the geometry is built.
+  std::optional<Checkpoint> checkpoint;
+  if (options.resume) {
+    checkpoint = resumable_checkpoint(scene, options);
+  } else {
+    check_output_folder(options.output_folder, options.force);
+  }
   const int requested = options.threads.value_or(scene.solver.threads);
   const int threads = requested > 0 ? requested : tbb::info::default_concurrency();
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
                                   static_cast<std::size_t>(threads));
-  Run run(scene, options, threads, observer);
+  Run run(scene, options, threads, observer, checkpoint ? &*checkpoint : nullptr);
   run.execute();
 }
 

@@ -11,7 +11,7 @@ filosim_add_test_suite(app_scene_checks
   LIBS filosim_app_test_process filosim_pipeline_test_scenes ext::nlohmann_json)
 filosim_add_test_suite(app_runs
   SOURCES test_runs.cpp test_ground_truth_runs.cpp test_interrupted_runs.cpp
-          test_output_failures.cpp
+          test_output_failures.cpp test_resumed_runs.cpp
   LIBS filosim_app_test_process filosim_pipeline_test_scenes filosim::scene filosim::io
        ext::nlohmann_json
   LABELS scene)

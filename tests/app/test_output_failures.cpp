@@ -84,11 +84,14 @@ TEST(OutputFailure, AFullDiskKeepsTheFramesWrittenBefore) {
   const fs::path out = dir / "out";
   SmallScene s;
   s.frames = 200;
-  s.steps_per_frame = 4;  // about 500 bytes of steps.csv per frame
+  s.steps_per_frame = 20;  // about 2 kB of steps.csv per frame
+  // The exact compliance keeps no rest-compliance cache in the checkpoint, which then grows by
+  // only 0.6 kB per frame from 16 kB.
+  s.extra = "[solver]\ncompliance = \"exact\"\n";
   const fs::path scene = write_text(dir, "long.toml", s.toml());
-  // Above every other file (a frame's TIFF: 8 kB, run.json: 6 kB), reached by steps.csv after
-  // about 20 frames.
-  const long limit = 10000;
+  // Above every other file (a frame's TIFF: 8 kB, run.json: 6 kB, the checkpoint: 28 kB
+  // then), reached by steps.csv after about 20 frames.
+  const long limit = 40000;
   FilosimProcess p({"run", scene.string(), "-o", out.string()}, dir / "logs", false,
                    {"/usr/bin/prlimit", "--fsize=" + std::to_string(limit), "--"});
   const ProcessResult r = p.wait();

@@ -39,6 +39,9 @@ std::string SmallScene::toml() const {
   // Cores move 0.3 µm over 10 frames: small shifts per step for any steps_per_frame >= 1.
   if (cells == 1) {
     cell(s, filopodia, R"(["6 um", "4 um", "4 um"])", R"(["6.3 um", "4 um", "4 um"])");
+  } else if (pressing) {
+    cell(s, filopodia, R"(["3.95 um", "4 um", "4 um"])", R"(["4.25 um", "4 um", "4 um"])");
+    cell(s, filopodia, R"(["8.05 um", "4 um", "4 um"])", R"(["7.75 um", "4 um", "4 um"])");
   } else {
     cell(s, filopodia, R"(["3.2 um", "4 um", "4 um"])", R"(["3.5 um", "4 um", "4 um"])");
     cell(s, filopodia, R"(["8.8 um", "4 um", "4 um"])", R"(["8.5 um", "4 um", "4 um"])");

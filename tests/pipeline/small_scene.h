@@ -10,8 +10,9 @@ namespace filosim::test {
 struct SmallScene {
   int frames = 3;
   int steps_per_frame = 2;
-  int cells = 1;      ///< 1 or 2 (the second to the right of the first, driven towards it)
-  int filopodia = 2;  ///< generated filopodia per cell
+  int cells = 1;          ///< 1 or 2 (the second to the right of the first, driven towards it)
+  bool pressing = false;  ///< 2 cells start 0.1 µm apart and press on each other at once
+  int filopodia = 2;      ///< generated filopodia per cell
   bool mechanics = true;
   bool filopodia_effect = true;
   std::string collisions = "[]";  ///< TOML array

@@ -13,6 +13,7 @@ class FemEngine final : public ForwardingEngine<Simulation> {
   using ForwardingEngine::ForwardingEngine;
 
   VecX von_mises_stress(int c) const override { return sim_.von_mises_stress(c); }
+  Simulation* resumable() override { return &sim_; }
 
   void add_report(nlohmann::json& run, nlohmann::json& mesh) const override {
     const Relaxation relaxation = sim_.relaxation();

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 
+#include "common/state_archive.h"
 #include "common/stopwatch.h"
 #include "io/tiff.h"
+#include "pipeline/internal/run_state.h"
 #include "render/camera.h"
 #include "render/label_raster.h"
 #include "render/phantom_grid.h"
@@ -82,9 +84,40 @@ void ImageSink::consume(const Frame& frame, const VolumeU16* cell_mask) {
 void ImageSink::report_stages() const {
   if (!microscope_) return;
   for (const auto& [name, timing] : microscope_->stage_timings()) {
-    context_.clock.set(name, timing.calls, timing.seconds);
+    const auto before = optics_before_.find(name);
+    const StageTiming earlier = before != optics_before_.end() ? before->second : StageTiming{};
+    context_.clock.set(name, earlier.calls + timing.calls, earlier.seconds + timing.seconds);
   }
 }
+
+template <class Archive>
+void ImageSink::persist_run_state(Archive& archive) {
+  std::vector<int> kept;
+  for (const auto& [frame, grey] : kept_) kept.push_back(frame);
+  archive(kept);
+  for (int frame : kept) {
+    persist_written_volume(
+        archive, kept_[frame],
+        context_.sequence_folder() / ("t" + context_.frame_number(frame) + ".tif"));
+  }
+  archive(snr_frame0_)(particles_outside_max_);
+  std::map<std::string, StageTiming> optics = optics_before_;
+  if constexpr (!Archive::reads) {
+    if (microscope_) {
+      for (const auto& [name, timing] : microscope_->stage_timings()) {
+        optics[name].calls += timing.calls;
+        optics[name].seconds += timing.seconds;
+      }
+    }
+  }
+  archive(optics);
+  if constexpr (Archive::reads) optics_before_ = optics;
+}
+
+void ImageSink::save_run_state(StateWriter& out) const {
+  const_cast<ImageSink&>(*this).persist_run_state(out);  // the writer only reads
+}
+void ImageSink::restore_run_state(StateReader& in) { persist_run_state(in); }
 
 nlohmann::json ImageSink::texture_report() const {
   nlohmann::json particles = nlohmann::json::array();

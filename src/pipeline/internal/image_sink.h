@@ -14,6 +14,11 @@
 #include "render/texture.h"
 #include "render/volume.h"
 
+namespace filosim {
+class StateReader;
+class StateWriter;
+}  // namespace filosim
+
 namespace filosim::pipeline_internal {
 
 class ImageSink {
@@ -33,7 +38,17 @@ class ImageSink {
   /// Adds the optics stages' times to the clock (at the end of the run).
   void report_stages() const;
 
+  /// What the sink keeps over the run, for a checkpoint: the kept frames (read back from the
+  /// frames written), frame 0's SNR, the optics stages' figures (docs/outputs.md, "Checkpoints and
+  /// --resume"). The texture is seeded again from the scene's seed and the camera's noise is keyed
+  /// by the frame, so both come back bit for bit without being saved.
+  void save_run_state(StateWriter& out) const;
+  void restore_run_state(StateReader& in);
+
  private:
+  template <class Archive>
+  void persist_run_state(Archive& archive);
+
   const RunContext& context_;
   std::unique_ptr<Texture> texture_;
   std::unique_ptr<PhantomRenderer> renderer_;
@@ -43,6 +58,8 @@ class ImageSink {
   std::map<int, VolumeU16> kept_;
   std::optional<double> snr_frame0_;
   long particles_outside_max_ = 0;
+  // A resumed run's optics stages before the resume: its microscope counts from there on.
+  std::map<std::string, StageTiming> optics_before_;
 };
 
 }  // namespace filosim::pipeline_internal

@@ -1,7 +1,9 @@
 #include "pipeline/internal/label_sink.h"
 
+#include "common/state_archive.h"
 #include "io/atomic_file.h"
 #include "io/tiff.h"
+#include "pipeline/internal/run_state.h"
 #include "pipeline/stage_plan.h"
 
 namespace filosim::pipeline_internal {
@@ -127,5 +129,46 @@ void LabelSink::finish() {
   write_file_atomically(context_.out / "tracks.csv",
                         [&](std::ostream& o) { o << tracks_csv_.str(); });
 }
+
+// The kept masks are read back from the files written (man_seg holds the track-labelled cell
+// mask kept); the centrelines as CBOR, which keeps every double's bits; tracks.csv's text.
+template <class Archive>
+void LabelSink::persist_run_state(Archive& archive) {
+  if (tracks_) archive(*tracks_);
+  archive(tie_voxels_);
+  std::vector<int> kept;
+  for (const auto& [frame, masks] : kept_) kept.push_back(frame);
+  archive(kept);
+  const auto gt = context_.ground_truth_folder();
+  for (int frame : kept) {
+    LabelMasks& masks = kept_[frame];
+    const std::string n = context_.frame_number(frame);
+    persist_written_volume(archive, masks.cells, gt / "SEG" / ("man_seg" + n + ".tif"));
+    // Without filopodia the mask is not written: it holds no label.
+    if (context_.geometry.filopodia.empty()) {
+      persist_grid(archive, masks.filopodia);
+    } else {
+      persist_written_volume(archive, masks.filopodia, gt / "FIL" / ("fil" + n + ".tif"));
+    }
+    archive(masks.tie_voxels);
+  }
+  std::vector<std::uint8_t> filopodia;
+  std::string tracks;
+  if constexpr (!Archive::reads) {
+    filopodia = nlohmann::json::to_cbor(filopodia_);
+    tracks = tracks_csv_.str();
+  }
+  archive(filopodia)(tracks);
+  if constexpr (Archive::reads) {
+    filopodia_ = nlohmann::json::from_cbor(filopodia);
+    tracks_csv_.str(tracks);
+    tracks_csv_.seekp(0, std::ios::end);  // str() leaves the put position at the start
+  }
+}
+
+void LabelSink::save_run_state(StateWriter& out) const {
+  const_cast<LabelSink&>(*this).persist_run_state(out);  // the writer only reads
+}
+void LabelSink::restore_run_state(StateReader& in) { persist_run_state(in); }
 
 }  // namespace filosim::pipeline_internal

@@ -12,6 +12,11 @@
 #include "pipeline/internal/run_context.h"
 #include "render/label_raster.h"
 
+namespace filosim {
+class StateReader;
+class StateWriter;
+}  // namespace filosim
+
 namespace filosim::pipeline_internal {
 
 class LabelSink {
@@ -29,10 +34,17 @@ class LabelSink {
   /// middle, last).
   const std::map<int, LabelMasks>& kept_masks() const { return kept_; }
 
+  /// What the sink keeps over the run, for a checkpoint: the track book, the kept masks, the
+  /// filopodium centrelines and tracks so far (docs/outputs.md, "Checkpoints and --resume").
+  void save_run_state(StateWriter& out) const;
+  void restore_run_state(StateReader& in);
+
  private:
   void write_masks(const Frame& frame);
   void record_filopodia(const Frame& frame);
   void record_tracks(const Frame& frame);
+  template <class Archive>
+  void persist_run_state(Archive& archive);
 
   const RunContext& context_;
   bool masks_on_;

@@ -12,6 +12,10 @@
 #include "scene/scene.h"
 #include "sim/step_record.h"
 
+namespace filosim {
+class Simulation;
+}
+
 namespace filosim::pipeline_internal {
 
 class MechanicsEngine {
@@ -32,6 +36,11 @@ class MechanicsEngine {
   /// The engine's own figures in run.json: into each `mesh` cell and filopodium entry, and
   /// sections of `run` (FEM: relaxation; rigid: rigid).
   virtual void add_report(nlohmann::json& run, nlohmann::json& mesh) const = 0;
+  /// The stepper whose state a checkpoint saves (docs/outputs.md, "Checkpoints and --resume"),
+  /// or null where a run cannot be resumed bit for bit: the rigid engine's Bullet world keeps
+  /// solver state (contact manifolds, warm-started constraint caches) that filosim cannot
+  /// save or restore.
+  virtual Simulation* resumable() { return nullptr; }
 };
 
 /// The engine scene.solver.engine names.

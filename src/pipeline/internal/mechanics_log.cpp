@@ -9,20 +9,36 @@ void drain(std::ostringstream& rows, AppendFile& file) {
   rows.str({});
 }
 
+// Creates `name` in the output folder, or continues it at `length` on resume.
+std::unique_ptr<AppendFile> open(const RunContext& c, const char* name,
+                                 const std::optional<long long>& length) {
+  if (length) return std::make_unique<AppendFile>(c.out / name, *length);
+  return std::make_unique<AppendFile>(c.out / name);
+}
+
 }  // namespace
 
-MechanicsLog::MechanicsLog(const RunContext& c, bool contacts) {
-  steps_file_ = std::make_unique<AppendFile>(c.out / "steps.csv");
+MechanicsLog::MechanicsLog(const RunContext& c, bool contacts,
+                           const std::optional<Lengths>& resume) {
+  using Length = std::optional<long long>;
+  steps_file_ = open(c, "steps.csv", resume ? Length(resume->steps) : std::nullopt);
   steps_.precision(9);
-  steps_ << "step,frame,time_s,contacts,equality_rows,pgs_iterations,pgs_residual,"
-            "max_penetration_um,max_attachment_error_um,total_normal_force_pN,kinetic_energy,"
-            "elastic_energy,ms_dynamics,ms_detection,ms_response\n";
+  // A resumed run's files have their headers already.
+  if (!resume) {
+    steps_ << "step,frame,time_s,contacts,equality_rows,pgs_iterations,pgs_residual,"
+              "max_penetration_um,max_attachment_error_um,total_normal_force_pN,kinetic_energy,"
+              "elastic_energy,ms_dynamics,ms_detection,ms_response\n";
+  }
   if (contacts) {
-    contacts_file_ = std::make_unique<AppendFile>(c.out / "contacts.csv");
+    contacts_file_ = open(c, "contacts.csv", resume ? Length(resume->contacts) : std::nullopt);
     contacts_.precision(9);
-    contacts_ << "frame,class,a,b,rows,total_force_pN,min_gap_um\n";
+    if (!resume) contacts_ << "frame,class,a,b,rows,total_force_pN,min_gap_um\n";
   }
   flush();
+}
+
+MechanicsLog::Lengths MechanicsLog::lengths() const {
+  return {steps_file_->size(), contacts_file_ ? contacts_file_->size() : 0};
 }
 
 void MechanicsLog::step(const StepRecord& r) {

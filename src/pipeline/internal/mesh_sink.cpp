@@ -1,5 +1,8 @@
 #include "pipeline/internal/mesh_sink.h"
 
+#include "common/state_archive.h"
+#include "pipeline/internal/run_state.h"
+
 namespace filosim::pipeline_internal {
 
 MeshSink::MeshSink(const RunContext& c) : context_(c) {}
@@ -66,5 +69,8 @@ void MeshSink::finish() {
   ScopedStage stage(context_.clock, "output.meshes", false);
   write_pvd(context_.out / "meshes" / "cells.pvd", datasets_);
 }
+
+void MeshSink::save_run_state(StateWriter& out) const { out(datasets_); }
+void MeshSink::restore_run_state(StateReader& in) { in(datasets_); }
 
 }  // namespace filosim::pipeline_internal

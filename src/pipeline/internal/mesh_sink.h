@@ -7,6 +7,11 @@
 #include "io/vtk_xml.h"
 #include "pipeline/internal/run_context.h"
 
+namespace filosim {
+class StateReader;
+class StateWriter;
+}  // namespace filosim
+
 namespace filosim::pipeline_internal {
 
 class MeshSink {
@@ -18,6 +23,11 @@ class MeshSink {
   void consume(const Frame& frame, const std::vector<std::vector<Eigen::Index>>& driven,
                const std::vector<VecX>& von_mises_pa);
   void finish();
+
+  /// The .pvd entries of the frames so far, for a checkpoint (docs/outputs.md, "Checkpoints
+  /// and --resume").
+  void save_run_state(StateWriter& out) const;
+  void restore_run_state(StateReader& in);
 
  private:
   const RunContext& context_;
