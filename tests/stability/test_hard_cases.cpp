@@ -113,7 +113,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HardCase,
                          ::testing::Values("squashed_cells", "stiff_filopodium", "large_time_step",
                                            "crowded_ring", "parallel_filopodia", "short_segments",
                                            "stubby_filopodium", "sliver_mesh",
-                                           "pinned_self_contact"),
+                                           "pinned_self_contact", "pinned_off_centre"),
                          [](const auto& info) { return std::string(info.param); });
 
 TEST(HardCaseInput, ACoreThatTakesEveryNodeIsAClearError) {
