@@ -204,7 +204,7 @@ void BeamChain::set_external_load(Eigen::Index node, const Vec6& force_and_momen
   loads_.col(node) = force_and_moment;
 }
 
-Eigen::Index BeamChain::floored_node_count() const {
+Eigen::Index BeamChain::mass_floored_nodes() const {
   return std::count_if(masses_.begin(), masses_.end(),
                        [](const BeamNodeMass& m) { return m.floored; });
 }

@@ -82,7 +82,7 @@ class BeamChain final : public Component {
   const std::vector<BeamElementRest>& elements() const { return elements_; }
   const BeamNodeMass& node_mass(Eigen::Index i) const { return masses_[i]; }
   /// Number of nodes whose mass or rotational inertia was raised to the floor.
-  Eigen::Index floored_node_count() const;
+  Eigen::Index mass_floored_nodes() const;
   /// The factor s in [0, 1] the floor excess was scaled by (beam_relaxation.h).
   double floor_scale() const { return floor_scale_; }
   /// The slowest mode of the chain clamped at its root, at rest, with the masses and damping it

@@ -106,7 +106,7 @@ class TetBody final : public Component {
 
   /// Lumped masses after the floor [mg], and how many nodes the floor raised.
   const VecX& nodal_masses() const { return masses_; }
-  int mass_floor_raised_count() const { return raised_count_; }
+  int mass_floored_nodes() const { return raised_count_; }
   /// The factor s in [0, 1] the floor excess was scaled by (tet_slowest_mode.h).
   double mass_floor_scale() const { return floor_scale_; }
   /// The slowest mode of the free nodes with the core held, at rest, with the masses the body

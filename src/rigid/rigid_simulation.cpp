@@ -267,15 +267,12 @@ RigidSimulation::~RigidSimulation() = default;
 const StepRecord& RigidSimulation::step() {
   Impl& s = *impl_;
   ++s.step;
-  const int spf = s.scene.info.steps_per_frame;
-  const int frame_start = static_cast<int>((s.step - 1) / spf);
+  const StepTime t{s.step, s.scene.info.steps_per_frame, s.scene.info.time_step_s};
   for (std::size_t f = 0; f < s.chains.size(); ++f) {
-    s.current_tip_forces[f] = s.tip_forces[f].force_during_frame(frame_start);
+    s.current_tip_forces[f] = s.tip_forces[f].force_during_frame(t.frame_started_in());
   }
-  s.record = StepRecord{};
-  s.record.step = s.step;
-  s.record.frame = static_cast<int>((s.step + spf - 1) / spf);
-  s.record.time_s = s.step * s.scene.info.time_step_s;
+  s.record = StepRecord::at(t);
+  const int spf = t.steps_per_frame;
 
   Stopwatch dynamics;
   const int substeps = s.report.scaling.substeps;
@@ -338,11 +335,11 @@ Frame RigidSimulation::frame(int index) const {
   const Impl& s = *impl_;
   Frame f;
   f.index = index;
-  f.time_s = s.step * s.scene.info.time_step_s;
-  const double frame_time = static_cast<double>(s.step) / s.scene.info.steps_per_frame;
+  const StepTime t{s.step, s.scene.info.steps_per_frame, s.scene.info.time_step_s};
+  f.time_s = t.time_s();
   for (const RigidCell& c : s.cells) {
     f.body_positions.push_back(c.positions());
-    f.core_centers_um.push_back(c.drive->target(frame_time));
+    f.core_centers_um.push_back(c.drive->target(t.frame_time()));
   }
   for (std::size_t i = 0; i < s.chains.size(); ++i) {
     f.filopodium_positions.push_back(s.chains[i]->node_positions());

@@ -29,6 +29,7 @@ namespace filosim {
 struct Simulation::Impl {
   Impl(const Scene& s, const Geometry& g);
 
+  StepTime time() const;  // of the step last taken (or being taken)
   void drive();
   void free_motion();
   void hand_positions_to_detection();
@@ -86,16 +87,19 @@ Simulation::Impl::Impl(const Scene& s, const Geometry& g)
   pgs.max_iterations = s.solver.max_iterations;
 }
 
+StepTime Simulation::Impl::time() const {
+  return {step, scene.info.steps_per_frame, scene.info.time_step_s};
+}
+
 void Simulation::Impl::drive() {
-  const int spf = scene.info.steps_per_frame;
-  const double frame_time = static_cast<double>(step) / spf;
+  const StepTime t = time();
   for (int c = 0; c < model.body_count(); ++c) {
-    model.body(c).set_core_target(trajectories[static_cast<std::size_t>(c)].at_frame(frame_time));
+    model.body(c).set_core_target(
+        trajectories[static_cast<std::size_t>(c)].at_frame(t.frame_time()));
   }
-  const int frame_start = static_cast<int>((step - 1) / spf);
   for (int f = 0; f < model.chain_count(); ++f) {
     model.chain(f).set_tip_force(
-        tip_forces[static_cast<std::size_t>(f)].force_during_frame(frame_start));
+        tip_forces[static_cast<std::size_t>(f)].force_during_frame(t.frame_started_in()));
   }
 }
 
@@ -238,11 +242,7 @@ Simulation::~Simulation() = default;
 const StepRecord& Simulation::step() {
   Impl& s = *impl_;
   ++s.step;
-  s.record = StepRecord{};
-  s.record.step = s.step;
-  const int spf = s.scene.info.steps_per_frame;
-  s.record.frame = static_cast<int>((s.step + spf - 1) / spf);
-  s.record.time_s = s.step * s.scene.info.time_step_s;
+  s.record = StepRecord::at(s.time());
   s.drive();
   s.guard.remember(s.model);
   // The pairs at the step's start are found beside the free motion: the proximity layer works
@@ -291,11 +291,12 @@ Frame Simulation::frame(int index) const {
   const Impl& s = *impl_;
   Frame f;
   f.index = index;
-  f.time_s = s.step * s.scene.info.time_step_s;
-  const double frame_time = static_cast<double>(s.step) / s.scene.info.steps_per_frame;
+  const StepTime t = s.time();
+  f.time_s = t.time_s();
   for (int c = 0; c < s.model.body_count(); ++c) {
     f.body_positions.push_back(s.model.body(c).positions());
-    f.core_centers_um.push_back(s.trajectories[static_cast<std::size_t>(c)].at_frame(frame_time));
+    f.core_centers_um.push_back(
+        s.trajectories[static_cast<std::size_t>(c)].at_frame(t.frame_time()));
   }
   for (int i = 0; i < s.model.chain_count(); ++i) {
     f.filopodium_positions.push_back(s.model.chain(i).positions());
@@ -339,11 +340,11 @@ const std::vector<Eigen::Index>& Simulation::core_nodes(int cell_index) const {
 }
 
 int Simulation::mass_floored_nodes(int cell_index) const {
-  return impl_->model.body(cell_index).mass_floor_raised_count();
+  return impl_->model.body(cell_index).mass_floored_nodes();
 }
 
 int Simulation::mass_floored_nodes_of_filopodium(int f) const {
-  return static_cast<int>(impl_->model.chain(f).floored_node_count());
+  return static_cast<int>(impl_->model.chain(f).mass_floored_nodes());
 }
 
 Relaxation Simulation::relaxation() const { return filosim::relaxation(impl_->model); }

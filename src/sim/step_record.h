@@ -6,6 +6,21 @@
 
 namespace filosim {
 
+/// Where step `step` (from 1) lies in the run, the same for both engines: it ends at time
+/// step × h, leads to frame ceil(step / steps_per_frame), reaches frame time
+/// step / steps_per_frame on the trajectories, and is driven by the tip forces of frame
+/// (step − 1) / steps_per_frame, the frame it starts in.
+struct StepTime {
+  long step = 0;
+  int steps_per_frame = 1;
+  double time_step_s = 0.0;
+
+  int frame() const { return static_cast<int>((step + steps_per_frame - 1) / steps_per_frame); }
+  int frame_started_in() const { return static_cast<int>((step - 1) / steps_per_frame); }
+  double frame_time() const { return static_cast<double>(step) / steps_per_frame; }
+  double time_s() const { return static_cast<double>(step) * time_step_s; }
+};
+
 struct StepRecord {
   long step = 0;          ///< from 1
   int frame = 0;          ///< the frame the step leads to: ceil(step / steps_per_frame)
@@ -31,6 +46,15 @@ struct StepRecord {
   /// mode; in the warped mode those whose iterations did not converge).
   int body_cg_iterations = 0;
   int body_factorizations = 0;
+
+  /// A record of step t with its step, frame and time set.
+  static StepRecord at(const StepTime& t) {
+    StepRecord r;
+    r.step = t.step;
+    r.frame = t.frame();
+    r.time_s = t.time_s();
+    return r;
+  }
 };
 
 struct MechanicsTotals {

@@ -42,7 +42,7 @@ TEST(BeamChain, PhysicalMassesSumToTheChainsMass) {
   for (Eigen::Index i = 0; i < chain.node_count(); ++i) total += chain.node_mass(i).mass_mg;
   const double expected = m.density_mg_per_um3 * kPi * kRadius * kRadius * 12 * kSegment;
   EXPECT_NEAR(total, expected, 1e-14 * expected);
-  EXPECT_EQ(chain.floored_node_count(), 0);
+  EXPECT_EQ(chain.mass_floored_nodes(), 0);
   // An inner node of a straight chain: two half elements, m r²/2 about the axis.
   const BeamChain straight = paper_chain(test::straight_chain(4, kSegment), 0.0);
   const BeamNodeMass& inner = straight.node_mass(2);
@@ -54,7 +54,7 @@ TEST(BeamChain, PhysicalMassesSumToTheChainsMass) {
 TEST(BeamChain, MassFloorRaisesEveryNodeAtCellScale) {
   const double c = 0.01;
   const BeamChain chain = paper_chain(test::straight_chain(10, kSegment), c);
-  EXPECT_EQ(chain.floored_node_count(), chain.node_count());
+  EXPECT_EQ(chain.mass_floored_nodes(), chain.node_count());
   // The floor against the rest stiffness diagonal, from the element tangents at rest.
   const BeamChain physical = paper_chain(test::straight_chain(10, kSegment), 0.0);
   const double h2 = kStep * kStep;

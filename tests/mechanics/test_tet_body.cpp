@@ -50,7 +50,7 @@ TEST(TetBody, MassSumsToDensityTimesVolumeWithoutTheFloor) {
   test::jitter_interior(box, 0.5, 0.3, random);
   const Material material = test::paper_body_material();
   const TetBody body(box, material, settings({}, 0.0));
-  EXPECT_EQ(body.mass_floor_raised_count(), 0);
+  EXPECT_EQ(body.mass_floored_nodes(), 0);
   EXPECT_NEAR(body.nodal_masses().sum(), material.density_mg_per_um3 * 12.0, 1e-12 * 12e-9);
   const TetMesh ball = test::ball_mesh(3, 4.0);
   const TetBody round(ball, material, settings({}, 0.0));
@@ -85,7 +85,7 @@ TEST(TetBody, MassFloorRaisesToRatioTimesRestStiffnessDiagonal) {
       raised += m < floor ? 1 : 0;
       EXPECT_NEAR(body.nodal_masses()[i], std::max(m, floor), 1e-12 * std::max(m, floor));
     }
-    EXPECT_EQ(body.mass_floor_raised_count(), raised);
+    EXPECT_EQ(body.mass_floored_nodes(), raised);
     EXPECT_EQ(raised, density < 1e-3 ? mesh.node_count() : 0);
   }
 }

@@ -79,7 +79,7 @@ TEST(TetConditioning, PaperMaterialWithCoreStaysBelow1e8) {
     const ConditionEstimate e = estimate_condition(body);
     EXPECT_LT(e.condition(), 1e8) << name;
     std::cout << name << ": " << mesh->node_count() << " nodes, " << body.core_nodes().size()
-              << " core, " << body.mass_floor_raised_count()
+              << " core, " << body.mass_floored_nodes()
               << " masses floored, condition <= " << e.condition() << "\n";
   }
 }
