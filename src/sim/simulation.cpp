@@ -33,7 +33,11 @@ struct Simulation::Impl {
   void drive();
   void free_motion();
   void hand_positions_to_detection();
-  void respond();
+  void hold_beside_free_motion();
+  void measure_contacts();
+  void make_rows();
+  PgsResult solve_rows();
+  void record_response(const PgsResult& result);
   void finish_record();
   std::string cells_of(const std::vector<int>& components) const;
   // What carries over from one step to the next: the step count and totals, the warm start,
@@ -124,7 +128,8 @@ void Simulation::Impl::hand_positions_to_detection() {
   }
 }
 
-void Simulation::Impl::respond() {
+// Root rows, then one contact row per contact record (sim/contact_rows.h).
+void Simulation::Impl::make_rows() {
   rows.clear();
   for (std::size_t f = 0; f < roots.size(); ++f) {
     const int cell = geometry.filopodia[f].cell - 1;
@@ -136,10 +141,12 @@ void Simulation::Impl::respond() {
   record.contact_rows = static_cast<int>(rows.size()) - record.equality_rows;
   record.epa_contacts = static_cast<int>(
       std::count_if(contacts.begin(), contacts.end(), [](const Contact& c) { return c.used_epa; }));
-  impulse.resize(0);
+  impulse.resize(0);  // the last step's λ and δ belong to its rows
   violation_after.resize(0);
-  if (rows.empty()) return;
+}
 
+// W = h Σ H A⁻¹ Hᵀ, projected Gauss–Seidel for λ, the correction A⁻¹ Hᵀ λ of every component.
+PgsResult Simulation::Impl::solve_rows() {
   const Compliance compliance(rows, model.components(), scene.info.time_step_s);
   const LcpProblem problem = make_lcp_problem(rows, compliance.matrix());
   impulse = scene.solver.warm_start ? memory.starting_impulse(rows) : VecX();
@@ -152,7 +159,11 @@ void Simulation::Impl::respond() {
   compliance.apply_correction(impulse, model.components());
   memory.remember(rows, impulse);
   violation_after = violations(problem, impulse);
+  return result;
+}
 
+// The response's figures, and what an infeasible or unconverged step does (simulation.h).
+void Simulation::Impl::record_response(const PgsResult& result) {
   // Sweeps and subspace CG iterations alike: the work that solver.max_iterations bounds.
   record.pgs_iterations = result.iterations + result.subspace_iterations;
   record.pgs_residual_um = result.residual_um;
@@ -234,6 +245,40 @@ std::string Simulation::Impl::cells_of(const std::vector<int>& components) const
   return out.empty() ? "static obstacles" : out;
 }
 
+// The pairs at the step's start are found beside the free motion: the proximity layer works on
+// its own copy of the start positions, so the two share no state, and the second core has work
+// while a body's free motion runs alone. Its time is its own (detection).
+void Simulation::Impl::hold_beside_free_motion() {
+  double hold_ms = 0.0;
+  tbb::task_group beside;
+  if (contact_set) {
+    hand_positions_to_detection();
+    beside.run([this, &hold_ms] {
+      Stopwatch own;
+      contact_set->hold();
+      hold_ms = 1e3 * own.seconds();
+    });
+  }
+  Stopwatch clock;
+  try {
+    free_motion();
+  } catch (...) {
+    beside.wait();
+    throw;
+  }
+  record.ms_dynamics = 1e3 * clock.seconds();
+  beside.wait();
+  record.ms_detection = hold_ms;
+}
+
+// The step's contacts at the free positions (collision/contact_set.h).
+void Simulation::Impl::measure_contacts() {
+  contacts.clear();
+  if (!contact_set) return;
+  hand_positions_to_detection();
+  contacts = contact_set->measure();
+}
+
 Simulation::Simulation(const Scene& scene, const Geometry& geometry)
     : impl_(std::make_unique<Impl>(scene, geometry)) {}
 
@@ -245,37 +290,13 @@ const StepRecord& Simulation::step() {
   s.record = StepRecord::at(s.time());
   s.drive();
   s.guard.remember(s.model);
-  // The pairs at the step's start are found beside the free motion: the proximity layer works
-  // on its own copy of the start positions, so the two share no state, and the second core has
-  // work while a body's free motion runs alone. Its time is its own (detection).
-  double hold_ms = 0.0;
-  tbb::task_group beside;
-  if (s.contact_set) {
-    s.hand_positions_to_detection();
-    beside.run([&s, &hold_ms] {
-      Stopwatch own;
-      s.contact_set->hold();
-      hold_ms = 1e3 * own.seconds();
-    });
-  }
+  s.hold_beside_free_motion();
   Stopwatch clock;
-  try {
-    s.free_motion();
-  } catch (...) {
-    beside.wait();
-    throw;
-  }
-  s.record.ms_dynamics = 1e3 * clock.seconds();
-  beside.wait();
+  s.measure_contacts();
+  s.record.ms_detection += 1e3 * clock.seconds();
   clock.restart();
-  s.contacts.clear();
-  if (s.contact_set) {
-    s.hand_positions_to_detection();
-    s.contacts = s.contact_set->measure();
-  }
-  s.record.ms_detection = hold_ms + 1e3 * clock.seconds();
-  clock.restart();
-  s.respond();
+  s.make_rows();
+  if (!s.rows.empty()) s.record_response(s.solve_rows());
   s.record.ms_response = 1e3 * clock.seconds();
   s.guard.check(s.model, s.step, s.scene.solver.max_step_motion_um,
                 [&s](int id) { return s.index.name(id); });
