@@ -43,7 +43,8 @@ BeamChain::BeamChain(const Mat3X& rest_positions, const std::vector<Quat>& rest_
       positions_(rest_positions),
       rotations_(rest_rotations),
       velocities_(Matrix6X::Zero(6, rest_positions.cols())),
-      loads_(Matrix6X::Zero(6, rest_positions.cols())) {
+      loads_(Matrix6X::Zero(6, rest_positions.cols())),
+      time_step_s_(settings.time_step_s) {
   const Eigen::Index n = rest_positions.cols();
   assert(n >= 2 && static_cast<Eigen::Index>(rest_rotations.size()) == n);
   assert(settings.time_step_s > 0 && settings.min_mass_ratio >= 0 &&
@@ -117,8 +118,8 @@ Mat6 BeamChain::mass_block(Eigen::Index i) const {
   return node_mass_block(masses_[i], rotations_[i].toRotationMatrix());
 }
 
-StepStatus BeamChain::free_motion(double h) {
-  assert(h > 0);
+StepStatus BeamChain::free_motion() {
+  const double h = time_step_s_;
   const Eigen::Index n = node_count();
   BlockTridiagonal stiffness(n);
   Matrix6X forces;
@@ -143,7 +144,6 @@ StepStatus BeamChain::free_motion(double h) {
   Eigen::Map<VecX> rhs(b.data(), 6 * n);
   factor_.solve_in_place(rhs);
   if (!b.allFinite()) return StepStatus::not_finite;
-  step_ = h;
   velocities_ += b;
   advance(h, velocities_);
   return StepStatus::ok;
@@ -160,7 +160,7 @@ void BeamChain::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse)
   Eigen::Map<VecX> flat(dv.data(), dof_count());
   factor_.solve_in_place(flat);
   velocities_ += dv;
-  advance(step_, dv);
+  advance(time_step_s_, dv);
 }
 
 MatX BeamChain::compliance(const SparseRowMatrix& rows) const { return factor_.compliance(rows); }

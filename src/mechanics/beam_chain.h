@@ -53,7 +53,7 @@ class BeamChain final : public Component {
   // Component.
   Eigen::Index dof_count() const override { return 6 * node_count(); }
   /// On failure (status != ok) the state is left as it was.
-  StepStatus free_motion(double h) override;
+  StepStatus free_motion() override;
   void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const override;
   void apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) override;
   /// From the block factorisation, O(n) per row (BlockTridiagonalCholesky::compliance).
@@ -99,7 +99,7 @@ class BeamChain final : public Component {
   /// loads and the last step's h. A and its factor are made again by every free_motion().
   template <class Archive>
   void persist_run_state(Archive& archive) {
-    archive(positions_)(rotations_)(velocities_)(loads_)(step_);
+    archive(positions_)(rotations_)(velocities_)(loads_);
   }
   // ---- end of run state --------------------------------------------------------------------
 
@@ -125,7 +125,7 @@ class BeamChain final : public Component {
   Matrix6X velocities_;
   Matrix6X loads_;
 
-  double step_ = 0.0;  // h of the last free_motion()
+  double time_step_s_;  // h of every free_motion()
   BlockTridiagonal system_;
   BlockTridiagonalCholesky factor_;
 };

@@ -50,9 +50,11 @@ class Component {
   /// Number of free velocity DoFs (columns of this component's block of H).
   virtual Eigen::Index dof_count() const = 0;
 
-  /// Assembles and factorises A at the current state, solves the free motion and moves the
-  /// component to its free state. The factorisation is kept for solve() and apply_impulse().
-  virtual StepStatus free_motion(double h) = 0;
+  /// Assembles and factorises A at the current state, solves the free motion over the
+  /// component's own time step (the h its settings give, which its mass floor and any factor of
+  /// a rest system were made for) and moves it to its free state. The factorisation is kept for
+  /// solve() and apply_impulse().
+  virtual StepStatus free_motion() = 0;
 
   /// out = A⁻¹ rhs for a dof_count() × k block, with this step's factorisation.
   virtual void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const = 0;

@@ -102,6 +102,7 @@ TetBody::TetBody(TetMesh mesh, const Material& material, const TetBodySettings& 
       lame_(lame_parameters(material.young_pa, material.poisson)),
       rayleigh_mass_per_s_(material.rayleigh_mass_per_s),
       rayleigh_stiffness_s_(material.rayleigh_stiffness_s),
+      time_step_s_(settings.time_step_s),
       rest_(rest_data(mesh_)),
       pattern_(mesh_.tets, mesh_.node_count()),
       core_nodes_(settings.core_nodes),
@@ -333,8 +334,8 @@ void TetBody::set_free_part(const VecX& free, VecX& full) const {
   }
 }
 
-StepStatus TetBody::free_motion(double h) {
-  assert(h > 0.0);
+StepStatus TetBody::free_motion() {
+  const double h = time_step_s_;
   // A NaN position need not make the SVD's rotation NaN, so the state itself is checked.
   if (!positions_.allFinite() || !velocities_.allFinite() || !external_forces_.allFinite() ||
       !core_targets_.allFinite()) {

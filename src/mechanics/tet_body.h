@@ -66,7 +66,7 @@ class TetBody final : public Component {
 
   // Component (mechanics/component.h).
   Eigen::Index dof_count() const override { return 3 * free_node_count_; }
-  StepStatus free_motion(double h) override;
+  StepStatus free_motion() override;
   void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const override;
   /// exact: one forward substitution with this step's factor
   /// (SparseCholesky::inverse_quadratic_form); warped: H Ã⁻¹ Hᵀ from the rest compliance cache.
@@ -178,6 +178,7 @@ class TetBody final : public Component {
   LameParameters lame_;
   double rayleigh_mass_per_s_;
   double rayleigh_stiffness_s_;
+  double time_step_s_;  // h of every free_motion()
   std::vector<TetRestData> rest_;
   TetBlockPattern pattern_;
   std::vector<Eigen::Index> core_nodes_;

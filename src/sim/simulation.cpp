@@ -110,9 +110,8 @@ void Simulation::Impl::drive() {
 void Simulation::Impl::free_motion() {
   const auto components = model.components();
   std::vector<StepStatus> status(components.size(), StepStatus::ok);
-  for_each_component(components.size(), [&](std::size_t i) {
-    status[i] = components[i]->free_motion(scene.info.time_step_s);
-  });
+  for_each_component(components.size(),
+                     [&](std::size_t i) { status[i] = components[i]->free_motion(); });
   for (std::size_t i = 0; i < status.size(); ++i) {
     if (status[i] != StepStatus::ok) {
       throw NumericalError("step " + std::to_string(step) + ", free motion of " +

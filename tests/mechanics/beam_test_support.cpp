@@ -66,7 +66,7 @@ BeamElementState moved_rigidly(const BeamElementState& s, const Quat& rotation, 
 namespace filosim::test {
 
 StepStatus step_clamped(BeamChain& chain, double h, const Vec3& root_x, const Quat& root_q) {
-  const StepStatus status = chain.free_motion(h);
+  const StepStatus status = chain.free_motion();
   if (status != StepStatus::ok) return status;
   Vec6 violation;
   violation << chain.positions().col(0) - root_x, rotation_difference(chain.rotations()[0], root_q);

@@ -5,11 +5,12 @@
 namespace filosim::test {
 
 LinearTestComponent::LinearTestComponent(VecX mass, MatX stiffness, double rayleigh_mass,
-                                         double rayleigh_stiffness)
+                                         double rayleigh_stiffness, double time_step_s)
     : mass_(std::move(mass)),
       stiffness_(std::move(stiffness)),
       rayleigh_mass_(rayleigh_mass),
       rayleigh_stiffness_(rayleigh_stiffness),
+      h_(time_step_s),
       external_force_(VecX::Zero(mass_.size())),
       x_(VecX::Zero(mass_.size())),
       v_(VecX::Zero(mass_.size())),
@@ -17,8 +18,8 @@ LinearTestComponent::LinearTestComponent(VecX mass, MatX stiffness, double rayle
       // that (UBSan): start from a valid factorisation.
       factor_(MatX::Identity(mass_.size(), mass_.size())) {}
 
-StepStatus LinearTestComponent::free_motion(double h) {
-  h_ = h;
+StepStatus LinearTestComponent::free_motion() {
+  const double h = h_;
   const MatX m = mass_.asDiagonal();
   const MatX d = rayleigh_mass_ * m + rayleigh_stiffness_ * stiffness_;
   a_ = m + h * d + h * h * stiffness_;

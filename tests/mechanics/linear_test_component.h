@@ -14,14 +14,14 @@ namespace filosim::test {
 
 class LinearTestComponent : public Component {
  public:
-  /// mass: n entries [mg], > 0; stiffness: n × n symmetric PSD [pN/µm].
+  /// mass: n entries [mg], > 0; stiffness: n × n symmetric PSD [pN/µm]; h: its time step [s].
   LinearTestComponent(VecX mass, MatX stiffness, double rayleigh_mass = 0.1,
-                      double rayleigh_stiffness = 0.1);
+                      double rayleigh_stiffness = 0.1, double time_step_s = 0.01);
 
   void set_external_force(VecX force) { external_force_ = std::move(force); }
 
   Eigen::Index dof_count() const override { return mass_.size(); }
-  StepStatus free_motion(double h) override;
+  StepStatus free_motion() override;
   void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const override;
   void apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) override;
   double kinetic_energy() const override;
@@ -37,9 +37,9 @@ class LinearTestComponent : public Component {
   VecX mass_;
   MatX stiffness_;
   double rayleigh_mass_, rayleigh_stiffness_;
+  double h_;  // its time step [s]
   VecX external_force_;
   VecX x_, v_;
-  double h_ = 0;
   MatX a_;
   Eigen::LLT<MatX> factor_;
   mutable int solve_calls_ = 0;

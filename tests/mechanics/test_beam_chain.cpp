@@ -83,7 +83,7 @@ TEST(BeamChain, RigidMotionIsDampedByRayleighMassAlone) {
   for (Eigen::Index i = 0; i < chain.node_count(); ++i)
     v.col(i) << linear + angular.cross(chain.positions().col(i)), angular;
   chain.set_state(chain.positions(), chain.rotations(), v);
-  ASSERT_EQ(chain.free_motion(kStep), StepStatus::ok);
+  ASSERT_EQ(chain.free_motion(), StepStatus::ok);
   const double factor = 1.0 / (1.0 + kStep * test::paper_filopodium_material().rayleigh_mass_per_s);
   EXPECT_TRUE(test::matrices_near(chain.velocities(), factor * v, 1e-10));
 }
@@ -91,7 +91,7 @@ TEST(BeamChain, RigidMotionIsDampedByRayleighMassAlone) {
 TEST(BeamChain, StaysAtRestWithoutLoadAndMovesWithTheTipForce) {
   BeamChain chain = paper_chain(test::arc_chain(10, kSegment, 1.0));
   const Mat3X rest = chain.positions();
-  for (int i = 0; i < 5; ++i) ASSERT_EQ(chain.free_motion(kStep), StepStatus::ok);
+  for (int i = 0; i < 5; ++i) ASSERT_EQ(chain.free_motion(), StepStatus::ok);
   EXPECT_LT((chain.positions() - rest).norm(), 1e-12);
   EXPECT_LT(chain.velocities().norm(), 1e-10);
   // A free chain pushed at its tip: momentum grows by the impulse minus Rayleigh mass
@@ -103,7 +103,7 @@ TEST(BeamChain, StaysAtRestWithoutLoadAndMovesWithTheTipForce) {
   Vec3 momentum = Vec3::Zero();
   const double rm = test::paper_filopodium_material().rayleigh_mass_per_s;
   for (int step = 0; step < 3; ++step) {
-    ASSERT_EQ(chain.free_motion(kStep), StepStatus::ok);
+    ASSERT_EQ(chain.free_motion(), StepStatus::ok);
     momentum = (momentum + kStep * force) / (1 + kStep * rm);
     Vec3 measured = Vec3::Zero();
     for (Eigen::Index i = 0; i < chain.node_count(); ++i)
@@ -168,7 +168,7 @@ TEST(BeamChain, ElasticForcesVanishOnCurvedRestShapesAndBalance) {
 TEST(BeamChain, ImpulseSolvesWithTheStepsFactorisationAndTurnsByTheExponentialMap) {
   BeamChain chain = paper_chain(test::arc_chain(10, kSegment, 1.0));
   chain.set_tip_force(Vec3(5, 10, 0));
-  ASSERT_EQ(chain.free_motion(kStep), StepStatus::ok);
+  ASSERT_EQ(chain.free_motion(), StepStatus::ok);
   const Mat3X x = chain.positions();
   const std::vector<Quat> q = chain.rotations();
   const Matrix6X v = chain.velocities();
@@ -216,24 +216,24 @@ TEST(BeamChain, BuildsFromFilopodiumGeometry) {
 TEST(BeamChain, SetStateRoundTripsAndNonFiniteStatesAreReported) {
   BeamChain chain = paper_chain(test::straight_chain(6, kSegment));
   chain.set_tip_force(Vec3(0, 3, 1));
-  for (int i = 0; i < 3; ++i) ASSERT_EQ(chain.free_motion(kStep), StepStatus::ok);
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(chain.free_motion(), StepStatus::ok);
   BeamChain copy = paper_chain(test::straight_chain(6, kSegment));
   copy.set_state(chain.positions(), chain.rotations(), chain.velocities());
   copy.set_tip_force(Vec3(0, 3, 1));
-  ASSERT_EQ(chain.free_motion(kStep), StepStatus::ok);
-  ASSERT_EQ(copy.free_motion(kStep), StepStatus::ok);
+  ASSERT_EQ(chain.free_motion(), StepStatus::ok);
+  ASSERT_EQ(copy.free_motion(), StepStatus::ok);
   EXPECT_TRUE(test::matrices_near(copy.positions(), chain.positions(), 0.0));
   EXPECT_TRUE(test::matrices_near(copy.velocities(), chain.velocities(), 0.0));
 
   const Mat3X before = chain.positions();
   chain.set_tip_force(Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0));
-  EXPECT_EQ(chain.free_motion(kStep), StepStatus::not_finite);
+  EXPECT_EQ(chain.free_motion(), StepStatus::not_finite);
   EXPECT_TRUE(test::matrices_near(chain.positions(), before, 0.0));  // left as it was
   chain.set_tip_force(Vec3::Zero());
   Mat3X broken = before;
   broken(1, 2) = std::numeric_limits<double>::infinity();
   chain.set_state(broken, chain.rotations(), chain.velocities());
-  EXPECT_EQ(chain.free_motion(kStep), StepStatus::not_finite);
+  EXPECT_EQ(chain.free_motion(), StepStatus::not_finite);
 }
 
 /// H A⁻¹ Hᵀ for the 6 root rows of a 6n × 6n system, in long double by a dense LU.
@@ -251,7 +251,7 @@ TEST(BeamChain, RootComplianceOfAFreeChainIsAccurateWithTheMassFloor) {
   for (const double floor : {0.01, 0.0}) {
     BeamChain chain = paper_chain(test::arc_chain(40, kSegment, 1.0), floor);
     chain.set_tip_force(Vec3(0, 0, 150.0));
-    for (int i = 0; i < 3; ++i) ASSERT_EQ(chain.free_motion(kStep), StepStatus::ok);
+    for (int i = 0; i < 3; ++i) ASSERT_EQ(chain.free_motion(), StepStatus::ok);
     const MatX a = chain.system_matrix().to_dense();
     const Mat6 w = chain.compliance(root_rows(chain));
     const Mat6 reference = root_compliance_long_double(a);

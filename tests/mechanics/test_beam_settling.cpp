@@ -81,7 +81,7 @@ TEST(BeamDrag, IsImplicitInTheFreeMotion) {
   Matrix6X v = Matrix6X::Zero(6, chain.node_count());
   v.row(0).setConstant(0.5);  // µm/s along the chain (world x)
   chain.set_state(chain.positions(), chain.rotations(), v);
-  ASSERT_EQ(chain.free_motion(kStep), StepStatus::ok);
+  ASSERT_EQ(chain.free_motion(), StepStatus::ok);
   const double rm = test::paper_filopodium_material().rayleigh_mass_per_s;
   const double l = kLength / kSegments;
   for (Eigen::Index i = 0; i < chain.node_count(); ++i) {

@@ -94,7 +94,7 @@ void free_motion_all(Scene& s, std::uint64_t seed) {
     VecX f(c->dof_count());
     for (Eigen::Index i = 0; i < f.size(); ++i) f[i] = r.normal(0, 10);
     c->set_external_force(f);
-    ASSERT_EQ(c->free_motion(kStep), StepStatus::ok);
+    ASSERT_EQ(c->free_motion(), StepStatus::ok);
   }
 }
 

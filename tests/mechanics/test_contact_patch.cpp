@@ -83,8 +83,8 @@ LinearTestComponent lattice_block(std::vector<int>& dof_of_node) {
 TEST(ContactPatch, TwoBlocksPressedFaceToFace) {
   std::vector<int> dof_a, dof_b;
   LinearTestComponent a = lattice_block(dof_a), b = lattice_block(dof_b);
-  ASSERT_EQ(a.free_motion(kStep), StepStatus::ok);
-  ASSERT_EQ(b.free_motion(kStep), StepStatus::ok);
+  ASSERT_EQ(a.free_motion(), StepStatus::ok);
+  ASSERT_EQ(b.free_motion(), StepStatus::ok);
   std::vector<Component*> components{&a, &b};
 
   // Block a's face i = 5 against block b's face i = 0: gap − contact distance, an indentation

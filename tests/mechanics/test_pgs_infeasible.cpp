@@ -34,7 +34,7 @@ struct Line {
       beads.push_back(
           std::make_unique<LinearTestComponent>(VecX::Constant(1, 1e-3), MatX::Constant(1, 1, k)));
       components.push_back(beads.back().get());
-      EXPECT_EQ(beads.back()->free_motion(kStep), StepStatus::ok);
+      EXPECT_EQ(beads.back()->free_motion(), StepStatus::ok);
     }
   }
   // Contact: bead `a` (or a kinematic wall when a < 0, at position `wall_a`) left of bead `b`

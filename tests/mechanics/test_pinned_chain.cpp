@@ -51,7 +51,7 @@ LinearTestComponent pinned_chain(int n, double length, double h, double floor_ra
     const double diag = k.diagonal().segment(3 * i, 3).maxCoeff();
     mass.segment(3 * i, 3).setConstant(std::max(physical, floor_ratio * h * h * diag));
   }
-  return LinearTestComponent(mass, k);
+  return LinearTestComponent(mass, k, 0.1, 0.1, h);
 }
 
 void swing_against_plane(double floor_ratio, int subspace_interval = 5) {
@@ -70,7 +70,7 @@ void swing_against_plane(double floor_ratio, int subspace_interval = 5) {
   ImpulseMemory memory;
   int sweeps_max = 0, sweeps_sum = 0, steps = 20, pressed_last = 0;
   for (int step = 0; step < steps; ++step) {
-    ASSERT_EQ(chain.free_motion(h), StepStatus::ok);
+    ASSERT_EQ(chain.free_motion(), StepStatus::ok);
     const VecX x_free = chain.displacement();
     std::vector<ConstraintRow> rows;
     for (int d = 0; d < 3; ++d) {  // the pinned root: node 0 stays where the body holds it
@@ -140,7 +140,7 @@ TEST(PinnedChain, WithPhysicalMassTheSolverReportsInsteadOfPretending) {
   VecX force = VecX::Zero(3 * n);
   force[3 * (n - 1) + 1] = 100;
   chain.set_external_force(force);
-  ASSERT_EQ(chain.free_motion(h), StepStatus::ok);
+  ASSERT_EQ(chain.free_motion(), StepStatus::ok);
   std::vector<ConstraintRow> rows;
   for (int d = 0; d < 3; ++d) {
     ConstraintRow row;

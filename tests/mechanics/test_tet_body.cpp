@@ -148,7 +148,7 @@ TEST(TetBody, SystemMatrixIsMassPlusStiffnessOverFreeNodesAndPositiveDefinite) {
   body.set_positions(perturbed(mesh.rest_positions, 0.3, random));
   const MatX k = MatX(body.stiffness_matrix());
   const double h = kPaperTimeStep;
-  ASSERT_EQ(body.free_motion(h), StepStatus::ok);
+  ASSERT_EQ(body.free_motion(), StepStatus::ok);
   const double alpha = 1 + h * material.rayleigh_mass_per_s;
   const double beta = h * material.rayleigh_stiffness_s + h * h;
   std::vector<Eigen::Index> free_dofs;
@@ -180,7 +180,7 @@ TEST(TetBody, CoreIsEliminatedAndFollowsItsTarget) {
   for (const Eigen::Index i : core) EXPECT_EQ(body.dof_index(i), -1);
   const Vec3 shift(0.03, -0.02, 0.01);
   body.set_core_target(body.rest_centroid() + shift);
-  ASSERT_EQ(body.free_motion(kPaperTimeStep), StepStatus::ok);
+  ASSERT_EQ(body.free_motion(), StepStatus::ok);
   for (const Eigen::Index i : core) {
     EXPECT_EQ(body.positions().col(i), Vec3(mesh.rest_positions.col(i) + shift));
     EXPECT_LT((body.velocities().col(i) - shift / kPaperTimeStep).norm(), 1e-12);
@@ -205,7 +205,7 @@ TEST(TetBody, TranslatesRigidlyWithItsCore) {
   const int steps = 20;
   for (int s = 1; s <= steps; ++s) {
     body.set_core_target(body.rest_centroid() + s * kPaperTimeStep * velocity);
-    ASSERT_EQ(body.free_motion(kPaperTimeStep), StepStatus::ok);
+    ASSERT_EQ(body.free_motion(), StepStatus::ok);
   }
   const Mat3X expected = mesh.rest_positions.colwise() + steps * kPaperTimeStep * velocity;
   EXPECT_LT((body.positions() - expected).cwiseAbs().maxCoeff(), 1e-12);
@@ -218,7 +218,7 @@ TEST(TetBody, SolveAndApplyImpulseUseTheStepsFactorisation) {
   const std::vector<Eigen::Index> core = select_core_nodes(mesh, 1.0);
   TetBody body(mesh, test::paper_body_material(), settings(core));
   body.set_positions(perturbed(mesh.rest_positions, 0.2, random));
-  ASSERT_EQ(body.free_motion(kPaperTimeStep), StepStatus::ok);
+  ASSERT_EQ(body.free_motion(), StepStatus::ok);
   const MatX a = dense_symmetric(body.system_matrix());
   MatX rhs(body.dof_count(), 5);
   for (Eigen::Index i = 0; i < rhs.size(); ++i) rhs.data()[i] = random.normal();
@@ -257,7 +257,7 @@ TEST(TetBody, CoreReactionsCloseTheMomentumBalance) {
   for (int s = 0; s < 5; ++s) {
     body.set_core_target(body.rest_centroid() + Vec3(0.01 * s, 0, 0));
     const Mat3X v0 = body.velocities();
-    ASSERT_EQ(body.free_motion(h), StepStatus::ok);
+    ASSERT_EQ(body.free_motion(), StepStatus::ok);
     VecX g(body.dof_count());
     for (Eigen::Index i = 0; i < g.size(); ++i) g[i] = 1e-3 * random.normal();
     body.apply_impulse(g);
@@ -283,7 +283,7 @@ TEST(TetBody, SameBitsForAnyThreadCount) {
       body.set_positions(x0);
       for (int s = 0; s < 5; ++s) {
         body.set_core_target(body.rest_centroid() + Vec3(0.02 * s, 0, 0));
-        EXPECT_EQ(body.free_motion(kPaperTimeStep), StepStatus::ok);
+        EXPECT_EQ(body.free_motion(), StepStatus::ok);
       }
       result = body.positions();
     });
@@ -300,7 +300,7 @@ TEST(TetBody, ReportsNonFiniteState) {
   Mat3X x = mesh.rest_positions;
   x(1, 3) = std::numeric_limits<double>::quiet_NaN();
   body.set_positions(x);
-  EXPECT_EQ(body.free_motion(kPaperTimeStep), StepStatus::not_finite);
+  EXPECT_EQ(body.free_motion(), StepStatus::not_finite);
 }
 
 TEST(TetBody, VonMisesOfAHomogeneousUniaxialStretch) {

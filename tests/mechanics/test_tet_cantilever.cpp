@@ -38,7 +38,7 @@ TEST(TetCantilever, SteppedBodySettlesOnTheStaticDeflectionWithBalancedReactions
   body.set_external_forces(forces);
   int steps = 0;
   for (; steps < 5000; ++steps) {
-    ASSERT_EQ(body.free_motion(test::kPaperTimeStep), StepStatus::ok);
+    ASSERT_EQ(body.free_motion(), StepStatus::ok);
     if (body.velocities().cwiseAbs().maxCoeff() < 1e-10) break;
   }
   const VecX load = Eigen::Map<const VecX>(forces.data(), forces.size());

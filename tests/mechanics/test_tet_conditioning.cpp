@@ -53,7 +53,7 @@ TetBody paper_body(const TetMesh& mesh, double core_radius_um, double mass_ratio
   const std::vector<Eigen::Index> core =
       core_radius_um > 0 ? select_core_nodes(mesh, core_radius_um) : std::vector<Eigen::Index>{};
   TetBody body(mesh, test::paper_body_material(), {test::kPaperTimeStep, mass_ratio, core});
-  EXPECT_EQ(body.free_motion(test::kPaperTimeStep), StepStatus::ok);
+  EXPECT_EQ(body.free_motion(), StepStatus::ok);
   return body;
 }
 

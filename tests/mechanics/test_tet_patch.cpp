@@ -79,7 +79,7 @@ TEST(TetPatch, LargeAffineDeformationIsTheCorotationalEquilibrium) {
     Mat3X start = (f * mesh.rest_positions).colwise() + t;
     for (Eigen::Index i = 0; i < start.size(); ++i) start.data()[i] += 0.1 * random.uniform(-1, 1);
     body.set_positions(start);
-    for (int s = 0; s < 400; ++s) ASSERT_EQ(body.free_motion(test::kPaperTimeStep), StepStatus::ok);
+    for (int s = 0; s < 400; ++s) ASSERT_EQ(body.free_motion(), StepStatus::ok);
     const double error = worst_gradient_error(mesh, body.positions(), f);
     EXPECT_LT(error, 1e-10);
     std::cout << mesh.node_count() << " nodes: worst |F - F_imposed| = " << error << "\n";

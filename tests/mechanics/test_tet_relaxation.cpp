@@ -44,7 +44,7 @@ Relaxation relax(TetBody& body, int steps) {
   r.initial = previous;
   const double floor = 1e-26 * r.initial;
   for (int s = 0; s < steps; ++s) {
-    EXPECT_EQ(body.free_motion(test::kPaperTimeStep), StepStatus::ok);
+    EXPECT_EQ(body.free_motion(), StepStatus::ok);
     const double energy = body.kinetic_energy() + body.elastic_energy();
     if (energy - previous > 1e-12 * previous + floor) ++r.gaining_steps;
     if (previous > 1e6 * floor)

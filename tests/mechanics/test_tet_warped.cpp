@@ -130,8 +130,8 @@ struct BodyPair {
     }
   }
   void step() {
-    ASSERT_EQ(exact.free_motion(kPaperTimeStep), StepStatus::ok);
-    ASSERT_EQ(warped.free_motion(kPaperTimeStep), StepStatus::ok);
+    ASSERT_EQ(exact.free_motion(), StepStatus::ok);
+    ASSERT_EQ(warped.free_motion(), StepStatus::ok);
   }
 };
 

@@ -75,7 +75,7 @@ class SteppedChain {
     const double start = cpu_seconds();
     for (int i = 0; i < steps; ++i) {
       const double before = cpu_seconds();
-      if (chain_.free_motion(0.01) != StepStatus::ok) std::fprintf(stderr, "step failed\n");
+      if (chain_.free_motion() != StepStatus::ok) std::fprintf(stderr, "step failed\n");
       free_time += cpu_seconds() - before;
       Vec6 violation;
       violation << chain_.positions().col(0) - root_x_,

@@ -59,7 +59,7 @@ int main() {
   Mat3X v(3, mesh.node_count());
   for (Eigen::Index i = 0; i < v.size(); ++i) v.data()[i] = 0.1 * random.normal();
   body.set_velocities(v);
-  body.free_motion(0.01);  // rotations at a deformed state
+  body.free_motion();  // rotations at a deformed state
 
   const std::vector<Eigen::Index> surface = test::boundary_nodes(mesh);
   std::vector<Eigen::Triplet<double>> t;

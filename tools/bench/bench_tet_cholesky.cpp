@@ -30,7 +30,7 @@ void run(int n, double radius_um) {
   Mat3X v(3, mesh.node_count());
   for (Eigen::Index i = 0; i < v.size(); ++i) v.data()[i] = random.normal();
   body.set_velocities(v);
-  body.free_motion(0.01);  // assembles A at a deformed state
+  body.free_motion();  // assembles A at a deformed state
 
   const SparseUpper& upper = body.system_matrix();
   const Eigen::SparseMatrix<double> lower = upper.transpose();
@@ -48,7 +48,7 @@ void run(int n, double radius_um) {
   const double solve1 = bench::median_cpu_seconds(20, [&] { cholesky.solve(rhs, out); });
   MatX rhs32 = MatX::Ones(a.rows(), 32), out32(a.rows(), 32);
   const double solve32 = bench::median_cpu_seconds(5, [&] { cholesky.solve(rhs32, out32); });
-  const double step = bench::median_cpu_seconds(5, [&] { body.free_motion(0.01); });
+  const double step = bench::median_cpu_seconds(5, [&] { body.free_motion(); });
 
   std::printf("%7ld %8ld %10ld %10.3g %8s %9.3g | %9.0f %9.0f %8.1f %10.1f %9.0f %9.0f\n",
               static_cast<long>(mesh.node_count()), static_cast<long>(a.rows()),
