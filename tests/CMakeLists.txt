@@ -2,7 +2,8 @@ include(GoogleTest)
 
 # Shared test helpers (finite differences, Eigen comparisons) and the paths tests need.
 add_library(filosim_test_support STATIC support/ctc_checker.cpp support/elastica.cpp
-                                          support/finite_difference.cpp support/test_paths.cpp)
+                                          support/file_contents.cpp support/finite_difference.cpp
+                                          support/test_paths.cpp)
 target_include_directories(filosim_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(filosim_test_support PUBLIC filosim::common ext::gtest)
 # Private: only test_paths.cpp sees them (support/test_paths.h says why).

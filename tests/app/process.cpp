@@ -15,19 +15,13 @@
 #include <stdexcept>
 #include <thread>
 
+#include "support/file_contents.h"
 #include "support/test_paths.h"
 
 extern char** environ;
 
 namespace filosim::test {
 namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::filesystem::path unique_log_folder() {
   static std::atomic<int> counter{0};
@@ -117,8 +111,8 @@ ProcessResult FilosimProcess::wait(double timeout_s) {
   drain_pty();
   ProcessResult r;
   r.exit_code = WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_);
-  r.out = slurp(out_);
-  r.err = pty_master_ >= 0 ? pty_text_ : slurp(err_);
+  r.out = file_contents(out_);
+  r.err = pty_master_ >= 0 ? pty_text_ : file_contents(err_);
   return r;
 }
 

@@ -14,6 +14,7 @@
 #include "io/tiff.h"
 #include "pipeline/small_scene.h"
 #include "process.h"
+#include "support/file_contents.h"
 
 namespace filosim::test {
 namespace {
@@ -42,10 +43,7 @@ bool wait_for(FilosimProcess& p, const fs::path& file) {
 }
 
 std::vector<std::string> lines_of(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  const std::string text = s.str();
+  const std::string text = file_contents(p);
   EXPECT_TRUE(text.empty() || text.back() == '\n') << p << " ends inside a line";
   std::vector<std::string> lines;
   std::istringstream split(text);

@@ -13,24 +13,19 @@
 #include "io/tiff.h"
 #include "pipeline/small_scene.h"
 #include "process.h"
+#include "support/file_contents.h"
 
 namespace filosim::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Every file under `folder` with its contents.
 std::map<std::string, std::string> contents(const fs::path& folder) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(folder)) {
-    if (e.is_regular_file()) files[fs::relative(e.path(), folder).string()] = slurp(e.path());
+    if (e.is_regular_file())
+      files[fs::relative(e.path(), folder).string()] = file_contents(e.path());
   }
   return files;
 }
@@ -46,7 +41,7 @@ TEST(OutputFailure, OutIsAFile) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("not a folder"), std::string::npos) << r.err;
-  EXPECT_EQ(slurp(out), "a file, not a folder");
+  EXPECT_EQ(file_contents(out), "a file, not a folder");
 }
 
 // A folder that holds an earlier run and has been made read-only. Root writes into any folder,
@@ -100,7 +95,7 @@ TEST(OutputFailure, AFullDiskKeepsTheFramesWrittenBefore) {
             std::string::npos)
       << r.err;
 
-  const nlohmann::json report = nlohmann::json::parse(slurp(out / "run.json"));
+  const nlohmann::json report = nlohmann::json::parse(file_contents(out / "run.json"));
   EXPECT_FALSE(report["complete"].get<bool>());
   EXPECT_NE(report["error"].get<std::string>().find("steps.csv"), std::string::npos);
   const int written = report["frames_written"].get<int>();
@@ -114,7 +109,7 @@ TEST(OutputFailure, AFullDiskKeepsTheFramesWrittenBefore) {
     EXPECT_EQ(read_tiff_stack(e.path()).dims, Vec3i(kSizeX, kSizeY, kSizeZ)) << e.path();
   }
   EXPECT_EQ(tiffs, 4 * written);  // t, man_seg, man_track, fil per frame
-  const std::string steps = slurp(out / "steps.csv");
+  const std::string steps = file_contents(out / "steps.csv");
   EXPECT_LE(steps.size(), static_cast<std::size_t>(limit));
   EXPECT_EQ(steps.back(), '\n');
   // The per-run files that fit still record the frames written.

@@ -15,6 +15,7 @@
 
 #include "pipeline/small_scene.h"
 #include "process.h"
+#include "support/file_contents.h"
 
 namespace filosim::test {
 namespace {
@@ -37,13 +38,6 @@ fs::path full_scene(const fs::path& dir) {
   s.phantom = true;
   s.contacts = true;
   return write_text(dir, "full.toml", s.toml());
-}
-
-std::string read_bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // run.json without what measures time.
@@ -81,7 +75,7 @@ void expect_same_outputs(const fs::path& a, const fs::path& b) {
   ASSERT_EQ(names_a, names_b);
   ASSERT_GE(names_a.size(), 60u) << "the scene writes too little to compare";
   for (const std::string& name : names_a) {
-    const std::string x = read_bytes(a / name), y = read_bytes(b / name);
+    const std::string x = file_contents(a / name), y = file_contents(b / name);
     if (name == "run.json") {
       EXPECT_EQ(without_timings(nlohmann::json::parse(x)),
                 without_timings(nlohmann::json::parse(y)));
@@ -155,7 +149,7 @@ INSTANTIATE_TEST_SUITE_P(Signals, ResumedRun,
 std::map<std::string, std::string> contents(const fs::path& folder) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(folder)) {
-    files[fs::relative(e.path(), folder).string()] = e.is_regular_file() ? read_bytes(e) : "";
+    files[fs::relative(e.path(), folder).string()] = e.is_regular_file() ? file_contents(e) : "";
   }
   return files;
 }

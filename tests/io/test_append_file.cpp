@@ -1,4 +1,5 @@
 #include "io/append_file.h"
+#include "support/file_contents.h"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -12,13 +13,7 @@ namespace filosim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::file_contents;
 
 fs::path fresh_file(const char* name) {
   const fs::path dir = fs::temp_directory_path() / "filosim-append" / name;
@@ -30,14 +25,14 @@ fs::path fresh_file(const char* name) {
 TEST(AppendFile, EachBlockIsReadableAtOnce) {
   const fs::path path = fresh_file("blocks");
   AppendFile f(path);
-  EXPECT_EQ(slurp(path), "");
+  EXPECT_EQ(file_contents(path), "");
   f.append("a,b\n");
-  EXPECT_EQ(slurp(path), "a,b\n");
+  EXPECT_EQ(file_contents(path), "a,b\n");
   f.append("1,2\n3,4\n");
-  EXPECT_EQ(slurp(path), "a,b\n1,2\n3,4\n");
+  EXPECT_EQ(file_contents(path), "a,b\n1,2\n3,4\n");
   f.close();
   f.close();  // a second close does nothing
-  EXPECT_EQ(slurp(path), "a,b\n1,2\n3,4\n");
+  EXPECT_EQ(file_contents(path), "a,b\n1,2\n3,4\n");
 }
 
 TEST(AppendFile, ReplacesAnEarlierFile) {
@@ -46,7 +41,7 @@ TEST(AppendFile, ReplacesAnEarlierFile) {
   std::ofstream(path) << "old contents";
   AppendFile f(path);
   f.append("new\n");
-  EXPECT_EQ(slurp(path), "new\n");
+  EXPECT_EQ(file_contents(path), "new\n");
 }
 
 // A full disk, simulated by a file-size limit: the block that does not fit is not left half
@@ -70,10 +65,10 @@ TEST(AppendFile, ABlockThatDoesNotFitIsTakenBack) {
   setrlimit(RLIMIT_FSIZE, &old);
   std::signal(SIGXFSZ, old_handler);
   EXPECT_NE(message.find(path.string()), std::string::npos) << message;
-  EXPECT_EQ(slurp(path), std::string(59, 'a') + "\n");
+  EXPECT_EQ(file_contents(path), std::string(59, 'a') + "\n");
   // The file goes on from its last complete block once there is room again.
   f.append("c\n");
-  EXPECT_EQ(slurp(path), std::string(59, 'a') + "\nc\n");
+  EXPECT_EQ(file_contents(path), std::string(59, 'a') + "\nc\n");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "pipeline/pipeline.h"
 #include "scene/loader.h"
+#include "support/file_contents.h"
 
 namespace filosim::test {
 
@@ -27,12 +28,7 @@ FinishedRun run_scene_text(const std::string& name, const std::string& toml,
   return run;
 }
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_text(const std::filesystem::path& p) { return file_contents(p); }
 
 nlohmann::json read_json(const std::filesystem::path& p) {
   return nlohmann::json::parse(read_text(p));

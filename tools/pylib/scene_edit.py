@@ -8,21 +8,32 @@ import re
 import tomllib
 
 
-def _balance(line):
-    # Brackets outside strings; comments end the line.
+def _scan(text):
+    """(index, character, bracket depth after it) for each character outside strings, up to a
+    comment."""
     depth, quote = 0, None
-    for ch in line:
+    for i, ch in enumerate(text):
         if quote:
             if ch == quote:
                 quote = None
-        elif ch in "\"'":
+            continue
+        if ch in "\"'":
             quote = ch
-        elif ch == "#":
-            break
-        elif ch in "[{":
+            continue
+        if ch == "#":
+            return
+        if ch in "[{":
             depth += 1
         elif ch in "]}":
             depth -= 1
+        yield i, ch, depth
+
+
+def _balance(line):
+    """How many brackets the line leaves open."""
+    depth = 0
+    for _, _, depth in _scan(line):
+        pass
     return depth
 
 
@@ -59,21 +70,21 @@ def set_key(text, table, key, value):
 
 def _inline_table_span(line, start):
     """The index just past the `}` closing the inline table opened at line[start] == '{'."""
-    depth, quote = 0, None
-    for i in range(start, len(line)):
-        ch = line[i]
-        if quote:
-            if ch == quote:
-                quote = None
-        elif ch in "\"'":
-            quote = ch
-        elif ch in "[{":
-            depth += 1
-        elif ch in "]}":
-            depth -= 1
-            if depth == 0:
-                return i + 1
+    for i, ch, depth in _scan(line[start:]):
+        if ch in "]}" and depth == 0:
+            return start + i + 1
     raise ValueError(f"an inline table that does not close on its line: {line.strip()}")
+
+
+def _top_level_items(inner):
+    """The comma-separated items of an inline table's inside, split at top-level commas."""
+    items, begin = [], 0
+    for i, ch, depth in _scan(inner):
+        if ch == "," and depth == 0:
+            items.append(inner[begin:i])
+            begin = i + 1
+    items.append(inner[begin:])
+    return [item for item in items if item.strip()]
 
 
 def set_inline(text, array_table, key, subkey, value):
@@ -95,24 +106,7 @@ def set_inline(text, array_table, key, subkey, value):
         open_at = line.index("{")
         close_at = _inline_table_span(line, open_at)
         inner = line[open_at + 1:close_at - 1]
-        # Top-level `subkey = ...` inside the table: up to the next top-level comma.
-        parts, depth, quote, current = [], 0, None, ""
-        for ch in inner:
-            if quote:
-                quote = None if ch == quote else quote
-            elif ch in "\"'":
-                quote = ch
-            elif ch in "[{":
-                depth += 1
-            elif ch in "]}":
-                depth -= 1
-            if ch == "," and depth == 0 and not quote:
-                parts.append(current)
-                current = ""
-            else:
-                current += ch
-        if current.strip():
-            parts.append(current)
+        parts = _top_level_items(inner)
         kept = [p.strip() for p in parts if not re.match(rf"^\s*{re.escape(subkey)}\s*=", p)]
         kept.append(f"{subkey} = {value}")
         lines[i] = line[:open_at] + "{ " + ", ".join(kept) + " }" + line[close_at:]
