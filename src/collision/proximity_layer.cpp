@@ -91,8 +91,8 @@ ProximityLayer::~ProximityLayer() = default;
 
 namespace {
 
-// The alarm distance of measure(): beyond any scene, yet finite, since Bullet's GJK squares its
-// bound with the shapes' margins (an infinite one made it loop).
+// The alarm distance of measure(): beyond any scene, and finite, so that the squared cutoff
+// GJK is given (the bound plus the shapes' margins, squared) stays an ordinary number.
 constexpr double kAnyDistanceUm = 1e9;
 
 // A contact against a mesh face with a's point moved to a's current positions (measure()).
