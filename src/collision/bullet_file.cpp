@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "collision/internal/bullet_file_check.h"
+#include "collision/internal/bullet_mesh_check.h"
 #include "common/error.h"
 
 namespace filosim {
@@ -16,9 +17,17 @@ BulletFile::BulletFile(const std::string& path, const std::string& key_path)
   const SourceLocation where{path, 0, 0, key_path};
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(where, "cannot open the .bullet file");
-  check_bullet_file_layout(
-      std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()), where);
-  if (!importer_->loadFile(path.c_str())) {
+  std::string bytes(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>{});
+  check_bullet_file_layout(bytes, where);
+  // Parsed here rather than by the importer's loadFile, so that the meshes are checked between
+  // parsing and building shapes from them (bullet_mesh_check.h).
+  CheckedBulletFile file(bytes.data(), static_cast<int>(bytes.size()));
+  if (!(file.getFlags() & bParse::FD_OK)) {
+    throw InputError(where, "not a .bullet file Bullet's world importer can read");
+  }
+  file.parse(0);
+  file.check_meshes(where);
+  if (!importer_->convertAllObjects(&file)) {
     throw InputError(where, "not a .bullet file Bullet's world importer can read");
   }
   for (int i = 0; i < importer_->getNumRigidBodies(); ++i) {

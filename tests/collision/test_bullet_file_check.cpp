@@ -1,6 +1,7 @@
 // Damaged .bullet files give an InputError instead of crashing Bullet's loader (bParse trusts the
 // file's counts and names). The damage is what tools/fuzz bullet found: one changed byte in the
-// DNA crashed the loader in bDNA::initCmpFlags; chunks that claim more data than they hold.
+// DNA crashed the loader in bDNA::initCmpFlags; chunks that claim more data than they hold; a
+// triangle mesh index past its vertices.
 #include <btBulletCollisionCommon.h>
 #include <gtest/gtest.h>
 
@@ -72,6 +73,47 @@ TEST(BulletFileCheck, ChunksThatClaimMoreThanTheyHoldAreRefused) {
       << load_error(more);
   EXPECT_NE(load_error(good.substr(0, good.size() - 100)), "");
   EXPECT_NE(load_error(good.substr(0, 30)), "");
+}
+
+// A static triangle mesh (two triangles, 32-bit indices; btTriangleMesh keeps each triangle's
+// own three vertices, six in all), serialized.
+std::string serialized_mesh() {
+  btTriangleMesh mesh(true, false);
+  const btVector3 v[4] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  mesh.addTriangle(v[0], v[1], v[2]);
+  mesh.addTriangle(v[0], v[2], v[3]);
+  btBvhTriangleMeshShape shape(&mesh, true);
+  btCollisionObject object;
+  object.setCollisionShape(&shape);
+  btDefaultSerializer serializer;
+  serializer.startSerialization();
+  shape.serializeSingleShape(&serializer);
+  object.serializeSingleObject(&serializer);
+  serializer.finishSerialization();
+  return std::string(reinterpret_cast<const char*>(serializer.getBufferPointer()),
+                     static_cast<std::size_t>(serializer.getCurrentBufferSize()));
+}
+
+// What tools/fuzz bullet found: an index past the mesh's vertices crashed Bullet while it built
+// the mesh's tree. Such a file is an InputError naming the triangle and the vertex.
+TEST(BulletFileCheck, AMeshIndexPastItsVerticesIsRefused) {
+  const std::string good = serialized_mesh();
+  EXPECT_EQ(load_error(good), "");
+  EXPECT_EQ(BulletFile(write(good)).static_objects().size(), 1u);
+  const std::int32_t sequence[6] = {0, 1, 2, 3, 4, 5};
+  const std::string indices(reinterpret_cast<const char*>(sequence), sizeof sequence);
+  const std::size_t at = good.find(indices);
+  ASSERT_NE(at, std::string::npos) << "no 32-bit index block in the serialized mesh";
+  std::string bad = good;
+  const std::int32_t past = 70000;
+  std::memcpy(bad.data() + at + 5 * 4, &past, 4);  // the second triangle's last vertex
+  const std::string error = load_error(bad);
+  EXPECT_NE(error.find("triangle 1 of a mesh part names vertex 70000 of 6"), std::string::npos)
+      << error;
+  std::string negative = good;
+  const std::int32_t minus = -1;
+  std::memcpy(negative.data() + at, &minus, 4);
+  EXPECT_NE(load_error(negative).find("names vertex -1"), std::string::npos);
 }
 
 TEST(BulletFileCheck, OtherHeadersAreRefused) {

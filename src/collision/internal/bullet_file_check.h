@@ -3,9 +3,9 @@
 // or hostile file crashes it (found by tools/fuzz bullet). This check runs first and turns the
 // damage it can see into an InputError: the file's layout must be the one btDefaultSerializer
 // of this Bullet writes (header, chunks that fit the file and hold the structs they claim, one
-// DNA, which must be this library's own). What it cannot see are the counts and indices inside
-// the structs, which the importer follows unchecked: a triangle mesh whose indices point past its
-// vertices still crashes Bullet (tools/fuzz bullet finds such a file within a minute).
+// DNA, which must be this library's own). The counts and indices inside the structs, which the
+// importer follows unchecked, are the parsed file's to check: its triangle meshes are
+// (bullet_mesh_check.h).
 #include <string>
 
 #include "common/error.h"
