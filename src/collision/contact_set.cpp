@@ -28,7 +28,7 @@ const std::vector<Contact>& ContactSet::measure() {
     if (!std::binary_search(found_.begin(), found_.end(), c.primitives())) missed_.push_back(c);
   }
   remeasured_ = static_cast<int>(missed_.size());
-  for (Contact& c : layer_->measure(missed_)) contacts_.push_back(std::move(c));
+  layer_->measure(missed_, contacts_);
   keep_one_row_per_plane(contacts_);
   keep_nearest_triangle_pairs(contacts_);
   return contacts_;

@@ -224,9 +224,8 @@ const std::vector<Contact>& ProximityLayer::detect() {
   return m.contacts;
 }
 
-std::vector<Contact> ProximityLayer::measure(std::span<const Contact> earlier) {
+void ProximityLayer::measure(std::span<const Contact> earlier, std::vector<Contact>& out) {
   Impl& m = *impl_;
-  std::vector<Contact> out;
   for (const Contact& e : earlier) {
     const PrimitivePair p = e.primitives();
     const ProximityComponent& a = m.at(p.component_a);
@@ -243,7 +242,6 @@ std::vector<Contact> ProximityLayer::measure(std::span<const Contact> earlier) {
       out.push_back(*c);
     }
   }
-  return out;
 }
 
 int ProximityLayer::component_count() const { return static_cast<int>(impl_->components.size()); }

@@ -86,8 +86,9 @@ class ProximityLayer {
   /// a primitive sunk behind a face's rim belongs to the nearer side by contact.h's rule, and
   /// that side's pair need not be among these. Pairs that are no contact by contact.h's rules
   /// (two body triangles that do not face each other along their bisector) are left out. Throws
-  /// std::out_of_range for a pair whose components or primitives the layer does not have.
-  std::vector<Contact> measure(std::span<const Contact> earlier);
+  /// std::out_of_range for a pair whose components or primitives the layer does not have. The
+  /// contacts are appended to `out`.
+  void measure(std::span<const Contact> earlier, std::vector<Contact>& out);
 
   int component_count() const;
   ComponentKind kind(int component) const;

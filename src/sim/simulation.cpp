@@ -65,7 +65,10 @@ struct Simulation::Impl {
   long step = 0;
   StepRecord record;
   MechanicsTotals totals;
-  std::vector<Contact> contacts;  // the step's, at the free positions (collision/contact_set.h)
+  // The step's, at the free positions: the contact set's own list (collision/contact_set.h),
+  // valid until its next measure(); none without collisions.
+  const std::vector<Contact>* contacts = &no_contacts;
+  static inline const std::vector<Contact> no_contacts;
   std::vector<ConstraintRow> rows;
   VecX impulse, violation_after;
   bool warned_infeasible = false, warned_unconverged = false;
@@ -136,10 +139,10 @@ void Simulation::Impl::make_rows() {
                          rows);
   }
   record.equality_rows = static_cast<int>(rows.size());
-  append_contact_rows(contacts, model, scene.solver.contact_distance_um, rows);
+  append_contact_rows(*contacts, model, scene.solver.contact_distance_um, rows);
   record.contact_rows = static_cast<int>(rows.size()) - record.equality_rows;
-  record.epa_contacts = static_cast<int>(
-      std::count_if(contacts.begin(), contacts.end(), [](const Contact& c) { return c.used_epa; }));
+  record.epa_contacts = static_cast<int>(std::count_if(
+      contacts->begin(), contacts->end(), [](const Contact& c) { return c.used_epa; }));
   impulse.resize(0);  // the last step's λ and δ belong to its rows
   violation_after.resize(0);
 }
@@ -175,7 +178,7 @@ void Simulation::Impl::record_response(const PgsResult& result) {
     for (Eigen::Index r : result.involved_rows) {
       const int source = rows[static_cast<std::size_t>(r)].source;
       if (source < 0) continue;
-      const Contact& c = contacts[static_cast<std::size_t>(source)];
+      const Contact& c = (*contacts)[static_cast<std::size_t>(source)];
       involved.push_back(c.a.component);
       involved.push_back(c.b.component);
     }
@@ -272,10 +275,9 @@ void Simulation::Impl::hold_beside_free_motion() {
 
 // The step's contacts at the free positions (collision/contact_set.h).
 void Simulation::Impl::measure_contacts() {
-  contacts.clear();
   if (!contact_set) return;
   hand_positions_to_detection();
-  contacts = contact_set->measure();
+  contacts = &contact_set->measure();
 }
 
 Simulation::Simulation(const Scene& scene, const Geometry& geometry)
@@ -332,7 +334,7 @@ std::vector<PairContacts> Simulation::contact_pairs() const {
   const double h = s.scene.info.time_step_s;
   for (std::size_t r = 0; r < s.rows.size(); ++r) {
     if (s.rows[r].source < 0) continue;
-    const Contact& c = s.contacts[static_cast<std::size_t>(s.rows[r].source)];
+    const Contact& c = (*s.contacts)[static_cast<std::size_t>(s.rows[r].source)];
     const auto row = static_cast<Eigen::Index>(r);
     PairContacts& p = pairs[{c.a.component, c.b.component}];
     if (p.rows == 0) {
@@ -353,7 +355,7 @@ std::vector<PairContacts> Simulation::contact_pairs() const {
   return out;
 }
 
-const std::vector<Contact>& Simulation::last_contacts() const { return impl_->contacts; }
+const std::vector<Contact>& Simulation::last_contacts() const { return *impl_->contacts; }
 
 const std::vector<Eigen::Index>& Simulation::core_nodes(int cell_index) const {
   return impl_->model.body(cell_index).core_nodes();

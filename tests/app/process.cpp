@@ -121,4 +121,13 @@ ProcessResult run_filosim(const std::vector<std::string>& args, double timeout_s
   return p.wait(timeout_s);
 }
 
+bool wait_for_file(FilosimProcess& p, const std::filesystem::path& file, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!std::filesystem::exists(file) && p.running() &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return std::filesystem::exists(file) && p.running();
+}
+
 }  // namespace filosim::test

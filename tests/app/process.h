@@ -45,4 +45,15 @@ class FilosimProcess {
 /// Runs filosim with `args` to the end.
 ProcessResult run_filosim(const std::vector<std::string>& args, double timeout_s = 120.0);
 
+/// Waits until `file` exists while `p` runs; false if the run ended first or it took longer
+/// than `timeout_s`.
+bool wait_for_file(FilosimProcess& p, const std::filesystem::path& file, double timeout_s = 120.0);
+
+/// A signal that stops a run, the exit code the run ends with, and its name (test parameters).
+struct StopSignal {
+  int signal;
+  int exit_code;
+  const char* name;
+};
+
 }  // namespace filosim::test

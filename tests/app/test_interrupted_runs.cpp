@@ -33,15 +33,6 @@ fs::path long_scene(const fs::path& dir) {
   return write_text(dir, "long.toml", s.toml());
 }
 
-// Waits until `file` exists while `p` runs; false if the run ended first or it took too long.
-bool wait_for(FilosimProcess& p, const fs::path& file) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(file) && p.running() && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return fs::exists(file) && p.running();
-}
-
 std::vector<std::string> lines_of(const fs::path& p) {
   const std::string text = file_contents(p);
   EXPECT_TRUE(text.empty() || text.back() == '\n') << p << " ends inside a line";
@@ -65,7 +56,7 @@ TEST(InterruptedRun, StepsAndContactsAreWrittenAsTheRunGoes) {
   const fs::path dir = fresh_folder("interrupted-logs");
   const fs::path out = dir / "out";
   FilosimProcess p({"run", long_scene(dir).string(), "-o", out.string()}, dir / "logs");
-  ASSERT_TRUE(wait_for(p, out / "01" / "t002.tif")) << "the run ended before frame 2";
+  ASSERT_TRUE(wait_for_file(p, out / "01" / "t002.tif")) << "the run ended before frame 2";
   // Frames 1 and 2 are done: their steps are in the file although the run goes on.
   const std::vector<std::string> during = lines_of(out / "steps.csv");
   EXPECT_TRUE(p.running());
@@ -106,7 +97,7 @@ TEST(InterruptedRun, ForceReplacesAKilledRunsFolder) {
   const fs::path out = dir / "out";
   {
     FilosimProcess p({"run", long_scene(dir).string(), "-o", out.string()}, dir / "logs");
-    ASSERT_TRUE(wait_for(p, out / "01" / "t002.tif")) << "the run ended before frame 2";
+    ASSERT_TRUE(wait_for_file(p, out / "01" / "t002.tif")) << "the run ended before frame 2";
     p.signal(SIGKILL);
     p.wait();
   }
@@ -170,22 +161,11 @@ TEST(InterruptedRun, CompareForceReplacesAKilledComparison) {
   EXPECT_TRUE(fs::exists(out / "rigid" / "run.json"));
 }
 
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
-
 // Hidden names are temporaries, save the folder's marker (docs/outputs.md).
 bool is_hidden_temporary(const fs::path& p) {
   const std::string name = p.filename().string();
   return name.front() == '.' && name != ".filosim";
 }
-
-struct StopSignal {
-  int signal;
-  int exit_code;
-  const char* name;
-};
 
 class StoppedRun : public ::testing::TestWithParam<StopSignal> {};
 
@@ -198,14 +178,14 @@ TEST_P(StoppedRun, EndsWithCompleteFiles) {
   const fs::path dir = fresh_folder(std::string("interrupted-") + stop.name);
   const fs::path out = dir / "out";
   FilosimProcess p({"run", long_scene(dir).string(), "-o", out.string()}, dir / "logs");
-  ASSERT_TRUE(wait_for(p, out / "01" / "t002.tif")) << "the run ended before frame 2";
+  ASSERT_TRUE(wait_for_file(p, out / "01" / "t002.tif")) << "the run ended before frame 2";
   p.signal(stop.signal);
   const ProcessResult r = p.wait();
   EXPECT_EQ(r.exit_code, stop.exit_code) << r.err;
   EXPECT_NE(r.err.find(std::string("interrupted (") + stop.name + ")"), std::string::npos) << r.err;
 
   ASSERT_TRUE(fs::exists(out / "run.json"));
-  const nlohmann::json report = read_json(out / "run.json");
+  const nlohmann::json report = nlohmann::json::parse(file_contents(out / "run.json"));
   EXPECT_FALSE(report["complete"].get<bool>());
   EXPECT_EQ(report["interrupted_by"], stop.name);
   EXPECT_FALSE(report.contains("error"));

@@ -91,12 +91,8 @@ void expect_same_outputs(const fs::path& a, const fs::path& b) {
 // the checkpoint of frame 2 (at least) is in place; returns the exit code.
 int stopped_run(const fs::path& scene, const fs::path& out, int signal) {
   FilosimProcess p({"run", scene.string(), "-o", out.string(), "-q"}, out.parent_path() / "logs");
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(out / "01" / "t003.tif") && p.running() &&
-         std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  EXPECT_TRUE(p.running()) << "the run ended before it could be stopped";
+  EXPECT_TRUE(wait_for_file(p, out / "01" / "t003.tif"))
+      << "the run ended before it could be stopped";
   p.signal(signal);
   return p.wait().exit_code;
 }
@@ -107,20 +103,14 @@ ino_t inode(const fs::path& p) {
   return s.st_ino;
 }
 
-struct Stop {
-  int signal;
-  int exit_code;
-  const char* name;
-};
-
-class ResumedRun : public ::testing::TestWithParam<Stop> {};
+class ResumedRun : public ::testing::TestWithParam<StopSignal> {};
 
 // Killed (SIGKILL: nothing is closed) or stopped (SIGTERM: the per-run files and run.json are
 // written for the frames done, steps.csv holds steps past the checkpoint) after frame 2, then
 // resumed: every file is the uninterrupted run's. The frames before the checkpoint are not made
 // again (their files are the ones the stopped run wrote).
 TEST_P(ResumedRun, LeavesTheFolderOfAnUninterruptedRun) {
-  const Stop& stop = GetParam();
+  const StopSignal& stop = GetParam();
   const fs::path dir = fresh_folder(std::string("resume-") + stop.name);
   const fs::path scene = full_scene(dir);
   const ProcessResult whole = run_filosim({"run", scene.string(), "-o", (dir / "whole").string()});
@@ -141,8 +131,8 @@ TEST_P(ResumedRun, LeavesTheFolderOfAnUninterruptedRun) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, ResumedRun,
-                         ::testing::Values(Stop{SIGKILL, 128 + SIGKILL, "SIGKILL"},
-                                           Stop{SIGTERM, 143, "SIGTERM"}),
+                         ::testing::Values(StopSignal{SIGKILL, 128 + SIGKILL, "SIGKILL"},
+                                           StopSignal{SIGTERM, 143, "SIGTERM"}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 // Every entry under `folder` with its bytes: what a refused resume must leave as it was.

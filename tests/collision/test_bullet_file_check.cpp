@@ -15,18 +15,24 @@
 namespace filosim {
 namespace {
 
-// One static box, as btDefaultSerializer writes it: chunk "SHAP", chunk "COBJ", then "DNA1".
-std::string serialized_box() {
-  btBoxShape box(btVector3(1, 2, 3));
+// One static object of `shape`, as btDefaultSerializer writes it: the shape's chunks, chunk
+// "COBJ", then "DNA1".
+std::string serialized(btCollisionShape& shape) {
   btCollisionObject object;
-  object.setCollisionShape(&box);
+  object.setCollisionShape(&shape);
   btDefaultSerializer serializer;
   serializer.startSerialization();
-  box.serializeSingleShape(&serializer);
+  shape.serializeSingleShape(&serializer);
   object.serializeSingleObject(&serializer);
   serializer.finishSerialization();
   return std::string(reinterpret_cast<const char*>(serializer.getBufferPointer()),
                      static_cast<std::size_t>(serializer.getCurrentBufferSize()));
+}
+
+// A static box: chunk "SHAP", chunk "COBJ", "DNA1".
+std::string serialized_box() {
+  btBoxShape box(btVector3(1, 2, 3));
+  return serialized(box);
 }
 
 std::string write(const std::string& bytes) {
@@ -83,15 +89,7 @@ std::string serialized_mesh() {
   mesh.addTriangle(v[0], v[1], v[2]);
   mesh.addTriangle(v[0], v[2], v[3]);
   btBvhTriangleMeshShape shape(&mesh, true);
-  btCollisionObject object;
-  object.setCollisionShape(&shape);
-  btDefaultSerializer serializer;
-  serializer.startSerialization();
-  shape.serializeSingleShape(&serializer);
-  object.serializeSingleObject(&serializer);
-  serializer.finishSerialization();
-  return std::string(reinterpret_cast<const char*>(serializer.getBufferPointer()),
-                     static_cast<std::size_t>(serializer.getCurrentBufferSize()));
+  return serialized(shape);
 }
 
 // What tools/fuzz bullet found: an index past the mesh's vertices crashed Bullet while it built

@@ -167,7 +167,8 @@ TEST_F(HeldPairs, GapAtMovedPositionsMatchesTheRowLinearisation) {
     l.set_positions(0, a.positions + eps * motion[0]);
     l.set_positions(1, b.positions + eps * motion[1]);
     l.set_positions(2, chain + eps * motion[2]);
-    const std::vector<Contact> moved = l.measure(with_filopodium);
+    std::vector<Contact> moved;
+    l.measure(with_filopodium, moved);
     ASSERT_EQ(moved.size(), with_filopodium.size());
     double w = 0.0;
     for (std::size_t k = 0; k < moved.size(); ++k) {
