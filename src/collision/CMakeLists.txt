@@ -1,7 +1,8 @@
 # Public headers here (installed); internal/ holds the machinery behind them (not installed).
 filosim_add_module(collision
   SOURCES bullet_file.cpp contact.cpp contact_set.cpp contact_vtk.cpp directional_depth.cpp
-          mesh_file.cpp internal/bullet_file_check.cpp internal/bullet_mesh_check.cpp
+          mesh_file.cpp internal/bullet_blocks.cpp internal/bullet_checked_file.cpp
+          internal/bullet_file_check.cpp internal/bullet_mesh_check.cpp internal/bullet_shape_check.cpp
           proximity_layer.cpp scene_proximity.cpp start_clearance.cpp
           internal/broadphase.cpp internal/capsule_chain.cpp internal/coplanar_rows.cpp
           internal/exact_pairs.cpp internal/gjk_pairs.cpp internal/gjk_query.cpp

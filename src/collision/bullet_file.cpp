@@ -6,8 +6,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "collision/internal/bullet_checked_file.h"
 #include "collision/internal/bullet_file_check.h"
-#include "collision/internal/bullet_mesh_check.h"
 #include "common/error.h"
 
 namespace filosim {
@@ -19,14 +19,14 @@ BulletFile::BulletFile(const std::string& path, const std::string& key_path)
   if (!in) throw InputError(where, "cannot open the .bullet file");
   std::string bytes(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>{});
   check_bullet_file_layout(bytes, where);
-  // Parsed here rather than by the importer's loadFile, so that the meshes are checked between
-  // parsing and building shapes from them (bullet_mesh_check.h).
+  // Parsed here rather than by the importer's loadFile, so that what the importer follows is
+  // checked between parsing and building shapes from it (bullet_checked_file.h).
   CheckedBulletFile file(bytes.data(), static_cast<int>(bytes.size()));
   if (!(file.getFlags() & bParse::FD_OK)) {
     throw InputError(where, "not a .bullet file Bullet's world importer can read");
   }
   file.parse(0);
-  file.check_meshes(where);
+  file.check(where);
   if (!importer_->convertAllObjects(&file)) {
     throw InputError(where, "not a .bullet file Bullet's world importer can read");
   }

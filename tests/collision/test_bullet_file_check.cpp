@@ -1,13 +1,18 @@
 // Damaged .bullet files give an InputError instead of crashing Bullet's loader (bParse trusts the
-// file's counts and names). The damage is what tools/fuzz bullet found: one changed byte in the
-// DNA crashed the loader in bDNA::initCmpFlags; chunks that claim more data than they hold; a
-// triangle mesh index past its vertices.
+// file's counts and names) or its importer (which trusts the parsed structs). The damage is what
+// tools/fuzz bullet found: one changed byte in the DNA crashed the loader in bDNA::initCmpFlags;
+// chunks that claim more data than they hold; a triangle mesh index past its vertices; a compound
+// shape's child pointer that names no chunk. The rest is damage of the same kind: arrays shorter
+// than their counts, a shape type whose struct is longer than its chunk, a compound in itself.
 #include <btBulletCollisionCommon.h>
 #include <gtest/gtest.h>
 
+#include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "collision/bullet_file.h"
 #include "common/error.h"
@@ -106,12 +111,119 @@ TEST(BulletFileCheck, AMeshIndexPastItsVerticesIsRefused) {
   const std::int32_t past = 70000;
   std::memcpy(bad.data() + at + 5 * 4, &past, 4);  // the second triangle's last vertex
   const std::string error = load_error(bad);
-  EXPECT_NE(error.find("triangle 1 of a mesh part names vertex 70000 of 6"), std::string::npos)
+  EXPECT_NE(error.find("triangle 2 of mesh part 1 of shape 1 names vertex 70000 of 6"),
+            std::string::npos)
       << error;
   std::string negative = good;
   const std::int32_t minus = -1;
   std::memcpy(negative.data() + at, &minus, 4);
   EXPECT_NE(load_error(negative).find("names vertex -1"), std::string::npos);
+}
+
+// The chunks of a serialized file (8-byte pointers) up to its DNA: code, where the data starts,
+// its length, and the old pointer by which the other chunks name it.
+struct Chunk {
+  std::string code;
+  std::size_t data, length;
+  std::uint64_t old;
+};
+
+std::vector<Chunk> chunks(const std::string& bytes) {
+  std::vector<Chunk> found;
+  for (std::size_t at = 12; at + 24 <= bytes.size();) {
+    Chunk chunk{bytes.substr(at, 4), at + 24, 0, 0};
+    std::int32_t length;
+    std::memcpy(&length, bytes.data() + at + 4, 4);
+    std::memcpy(&chunk.old, bytes.data() + at + 8, 8);
+    chunk.length = static_cast<std::size_t>(length);
+    if (chunk.code == "DNA1") break;
+    found.push_back(chunk);
+    at = chunk.data + chunk.length;
+  }
+  return found;
+}
+
+template <typename T>
+void put(std::string& bytes, std::size_t at, T value) {
+  std::memcpy(bytes.data() + at, &value, sizeof value);
+}
+
+// A static compound of a box and a sphere: the compound's chunk "SHAP", its children's array
+// "ARAY", the children's "SHAP"s, "COBJ".
+struct Compound {
+  std::string bytes;
+  Chunk shape, children;
+};
+
+Compound serialized_compound() {
+  btBoxShape box(btVector3(1, 2, 3));
+  btSphereShape sphere(0.5);
+  btCompoundShape compound;
+  compound.addChildShape(btTransform::getIdentity(), &box);
+  compound.addChildShape(btTransform::getIdentity(), &sphere);
+  Compound c{serialized(compound), {}, {}};
+  const std::vector<Chunk> all = chunks(c.bytes);
+  c.shape = all.at(0);
+  c.children = all.at(1);
+  return c;
+}
+
+// What tools/fuzz bullet found: a compound's child pointer that bParse could not resolve kept the
+// file's raw value, and the importer followed it (a crash in convertCollisionShape).
+TEST(BulletFileCheck, ACompoundChildThatNamesNoChunkIsRefused) {
+  const Compound good = serialized_compound();
+  ASSERT_EQ(good.shape.code, "SHAP");
+  ASSERT_EQ(good.children.code, "ARAY");
+  EXPECT_EQ(load_error(good.bytes), "");
+  const std::size_t child = good.children.data + offsetof(btCompoundShapeChildData, m_childShape);
+  std::string bad = good.bytes;
+  put(bad, child, std::uint64_t{0x100000000b});
+  EXPECT_NE(load_error(bad).find("child 1 of shape 1 points to none of the file's chunks"),
+            std::string::npos)
+      << load_error(bad);
+  std::string itself = good.bytes;
+  put(itself, child + sizeof(btCompoundShapeChildData), good.shape.old);
+  EXPECT_NE(load_error(itself).find("child 2 of shape 1 is a compound shape that holds itself"),
+            std::string::npos)
+      << load_error(itself);
+}
+
+TEST(BulletFileCheck, ArraysShorterThanTheirCountsAreRefused) {
+  const Compound compound = serialized_compound();
+  std::string more = compound.bytes;
+  put(more, compound.shape.data + offsetof(btCompoundShapeData, m_numChildShapes), 3);
+  EXPECT_NE(load_error(more).find("shape 1's children needs 3 elements of " +
+                                  std::to_string(sizeof(btCompoundShapeChildData)) + " bytes"),
+            std::string::npos)
+      << load_error(more);
+  std::string negative = compound.bytes;
+  put(negative, compound.shape.data + offsetof(btCompoundShapeData, m_numChildShapes), -1);
+  EXPECT_NE(load_error(negative).find("has -1 children"), std::string::npos);
+
+  const std::string mesh = serialized_mesh();
+  for (const Chunk& chunk : chunks(mesh)) {
+    if (chunk.code != "ARAY" || chunk.length != sizeof(btMeshPartData)) continue;
+    std::string bad = mesh;
+    put(bad, chunk.data + offsetof(btMeshPartData, m_numVertices), 1000);
+    EXPECT_NE(load_error(bad).find("mesh part 1 of shape 1's vertices needs 1000 elements"),
+              std::string::npos)
+        << load_error(bad);
+    return;
+  }
+  ADD_FAILURE() << "no mesh part in the serialized mesh";
+}
+
+// The importer casts a shape's struct by the type the file names.
+TEST(BulletFileCheck, AShapeTypeWhoseStructIsLongerThanItsChunkIsRefused) {
+  std::string bytes = serialized_box();
+  const Chunk box = chunks(bytes).at(0);
+  put(bytes, box.data + offsetof(btCollisionShapeData, m_shapeType),
+      int{CONVEX_HULL_SHAPE_PROXYTYPE});
+  EXPECT_NE(load_error(bytes).find("shape 1 (a convex hull) needs " +
+                                   std::to_string(sizeof(btConvexHullShapeData)) +
+                                   " bytes; its chunk holds " + std::to_string(box.length)),
+            std::string::npos)
+      << load_error(bytes);
 }
 
 TEST(BulletFileCheck, OtherHeadersAreRefused) {

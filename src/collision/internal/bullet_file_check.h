@@ -4,8 +4,7 @@
 // damage it can see into an InputError: the file's layout must be the one btDefaultSerializer
 // of this Bullet writes (header, chunks that fit the file and hold the structs they claim, one
 // DNA, which must be this library's own). The counts and indices inside the structs, which the
-// importer follows unchecked, are the parsed file's to check: its triangle meshes are
-// (bullet_mesh_check.h).
+// importer follows unchecked, are the parsed file's to check (bullet_checked_file.h).
 #include <string>
 
 #include "common/error.h"

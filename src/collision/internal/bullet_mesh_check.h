@@ -1,23 +1,20 @@
 #pragma once
-// The triangle meshes of a parsed .bullet file, checked before Bullet's importer builds shapes
-// from them: it follows their counts and indices unchecked, and a mesh whose indices point past
-// its vertices crashed it (found by tools/fuzz bullet). Counts must not be negative, a part with
-// triangles must have its vertex and index arrays, and every index must name one of its
-// vertices. The arrays' lengths against the counts are not checked: after parsing, the resolved
-// pointers no longer say how long the file's blocks behind them were.
-#include <BulletFileLoader/btBulletFile.h>
+// The triangle meshes of a parsed .bullet file (plain, scaled or GImpact), checked before Bullet's
+// importer copies them: it copies each part's vertices and indices by their counts and builds
+// the mesh's tree from the indices unchecked (an index past the vertices crashed it: found by
+// tools/fuzz bullet). Counts must not be negative, each array the importer reads must hold its
+// count, a part with triangles must have vertices and indices, and every index must name one of
+// its vertices.
+#include <BulletCollision/CollisionShapes/btStridingMeshInterface.h>
 
-#include "common/error.h"
+#include <string>
+
+#include "collision/internal/bullet_blocks.h"
 
 namespace filosim {
 
-/// A parsed file whose blocks (the parser's chunks) can be measured.
-class CheckedBulletFile : public bParse::btBulletFile {
- public:
-  CheckedBulletFile(char* bytes, int length) : btBulletFile(bytes, length) {}
-  /// Throws InputError at `where` for a triangle mesh (plain, scaled or GImpact) that fails the
-  /// checks above. Call after parse().
-  void check_meshes(const SourceLocation& where);
-};
+/// Fails through `blocks` (naming `what`, e.g. "shape 2") where `mesh` is not whole as above.
+void check_bullet_mesh(const btStridingMeshInterfaceData& mesh, const BulletBlocks& blocks,
+                       const std::string& what);
 
 }  // namespace filosim
