@@ -160,6 +160,17 @@ int run(const std::vector<std::string>& args) {
 }
 
 int compare(const std::vector<std::string>& args) {
+  // Not an option of compare, but refused with its reason rather than as an unknown option.
+  for (const std::string& a : args) {
+    if (a == "--resume" || a.rfind("--resume=", 0) == 0) {
+      throw filosim::InputError(
+          {"", 0, 0, "--resume"},
+          "filosim compare cannot resume a stopped comparison: its rigid run cannot be resumed "
+          "(Bullet's solver keeps state, contact manifolds and warm-started constraints, that "
+          "cannot be saved), so a resumed comparison would differ from an uninterrupted one; "
+          "run it again with --force, which replaces the stopped comparison's folder");
+    }
+  }
   const std::optional<Prepared> p = prepare(compare_command(), args);
   if (!p) return kOk;
   filosim::compare_engines(p->scene, p->options);

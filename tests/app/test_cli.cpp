@@ -66,6 +66,7 @@ TEST(Cli, BadArgumentsExitWithTwoAndWriteNothing) {
       {"run", scene, "-o", out, "--threads", "many"},
       {"run", scene, "-o", out, "--resume"},
       {"run", scene, "-o", out, "--bogus"},
+      {"compare", scene, "-o", out, "--resume"},
       {"validate"},
       {"validate", scene, scene},
       {"validate", scene, "-o", out},
@@ -80,6 +81,19 @@ TEST(Cli, BadArgumentsExitWithTwoAndWriteNothing) {
     EXPECT_TRUE(r.out.empty()) << line << "printed " << r.out;
     EXPECT_FALSE(fs::exists(out)) << line;
   }
+}
+
+// compare has no --resume (its rigid run cannot be checkpointed): refused with the reason, not
+// as an unknown option, before the scene is read.
+TEST(Cli, CompareRefusesToResumeAndSaysWhy) {
+  const fs::path dir = fresh_folder("cli-compare-resume");
+  const std::string scene = write_text(dir, "scene.toml", SmallScene{}.toml()).string();
+  const ProcessResult r = run_filosim({"compare", scene, "-o", (dir / "out").string(), "--resume"});
+  EXPECT_EQ(r.exit_code, 2);
+  for (const char* text : {"--resume: filosim compare cannot resume", "rigid run", "--force"}) {
+    EXPECT_NE(r.err.find(text), std::string::npos) << text << " not in: " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 TEST(Cli, AMissingSceneFileExitsWithTwo) {
