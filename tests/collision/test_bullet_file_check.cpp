@@ -148,6 +148,15 @@ void put(std::string& bytes, std::size_t at, T value) {
   std::memcpy(bytes.data() + at, &value, sizeof value);
 }
 
+// Where the data of the serialized mesh's one mesh part (btMeshPartData) starts.
+std::size_t mesh_part(const std::string& mesh) {
+  for (const Chunk& chunk : chunks(mesh)) {
+    if (chunk.code == "ARAY" && chunk.length == sizeof(btMeshPartData)) return chunk.data;
+  }
+  ADD_FAILURE() << "no mesh part in the serialized mesh";
+  return 0;
+}
+
 // A static compound of a box and a sphere: the compound's chunk "SHAP", its children's array
 // "ARAY", the children's "SHAP"s, "COBJ".
 struct Compound {
@@ -201,16 +210,21 @@ TEST(BulletFileCheck, ArraysShorterThanTheirCountsAreRefused) {
   EXPECT_NE(load_error(negative).find("has -1 children"), std::string::npos);
 
   const std::string mesh = serialized_mesh();
-  for (const Chunk& chunk : chunks(mesh)) {
-    if (chunk.code != "ARAY" || chunk.length != sizeof(btMeshPartData)) continue;
-    std::string bad = mesh;
-    put(bad, chunk.data + offsetof(btMeshPartData, m_numVertices), 1000);
-    EXPECT_NE(load_error(bad).find("mesh part 1 of shape 1's vertices needs 1000 elements"),
-              std::string::npos)
-        << load_error(bad);
-    return;
-  }
-  ADD_FAILURE() << "no mesh part in the serialized mesh";
+  std::string bad = mesh;
+  put(bad, mesh_part(mesh) + offsetof(btMeshPartData, m_numVertices), 1000);
+  EXPECT_NE(load_error(bad).find("mesh part 1 of shape 1's vertices needs 1000 elements"),
+            std::string::npos)
+      << load_error(bad);
+}
+
+// Bullet builds the tree of a mesh without triangles past the end of its empty node array (a
+// crash in btQuantizedBvh::buildTree once the file's own tree is no longer used).
+TEST(BulletFileCheck, AMeshPartWithoutTrianglesIsRefused) {
+  const std::string mesh = serialized_mesh();
+  std::string empty = mesh;
+  put(empty, mesh_part(mesh) + offsetof(btMeshPartData, m_numTriangles), 0);
+  EXPECT_NE(load_error(empty).find("mesh part 1 of shape 1 has no triangles"), std::string::npos)
+      << load_error(empty);
 }
 
 // The importer casts a shape's struct by the type the file names.

@@ -14,7 +14,8 @@ class PartChecker {
     // The importer copies the vertices by their count, with triangles or without.
     const bool floats = blocks_.holds(part_.m_vertices3f, vertices, what_ + "'s vertices");
     const bool doubles = blocks_.holds(part_.m_vertices3d, vertices, what_ + "'s vertices");
-    if (triangles == 0) return;
+    // Bullet builds a mesh's tree (and a GImpact part's) past the end of an empty node array.
+    if (triangles == 0) blocks_.fail(what_ + " has no triangles");
     if (!floats && !doubles) blocks_.fail(what_ + " has triangles but no vertices");
     bool indexed = indices(part_.m_indices32, 3 * triangles, 1,
                            [](const btIntIndexData* d, long i) { return long{d[i].m_value}; });
@@ -62,8 +63,8 @@ class PartChecker {
 void check_bullet_mesh(const btStridingMeshInterfaceData& mesh, const BulletBlocks& blocks,
                        const std::string& what) {
   const long parts = mesh.m_numMeshParts;
-  if (parts < 0) blocks.fail(what + " has " + std::to_string(parts) + " mesh parts");
-  if (parts > 0 && !blocks.holds(mesh.m_meshPartsPtr, parts, what + "'s mesh parts")) {
+  if (parts < 1) blocks.fail(what + " has " + std::to_string(parts) + " mesh parts");
+  if (!blocks.holds(mesh.m_meshPartsPtr, parts, what + "'s mesh parts")) {
     blocks.fail(what + " has " + std::to_string(parts) + " mesh parts and no array of them");
   }
   for (long p = 0; p < parts; ++p) {

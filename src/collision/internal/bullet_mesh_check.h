@@ -2,9 +2,9 @@
 // The triangle meshes of a parsed .bullet file (plain, scaled or GImpact), checked before Bullet's
 // importer copies them: it copies each part's vertices and indices by their counts and builds
 // the mesh's tree from the indices unchecked (an index past the vertices crashed it: found by
-// tools/fuzz bullet). Counts must not be negative, each array the importer reads must hold its
-// count, a part with triangles must have vertices and indices, and every index must name one of
-// its vertices.
+// tools/fuzz bullet), and from an empty part past the end of its node array. A mesh must have
+// parts, each part triangles, vertices and indices, each array the importer reads must hold its
+// count, and every index must name one of its part's vertices.
 #include <BulletCollision/CollisionShapes/btStridingMeshInterface.h>
 
 #include <string>

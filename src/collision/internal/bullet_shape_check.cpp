@@ -89,10 +89,6 @@ long BulletShapeCheck::conversions(btCollisionShapeData* shape, const std::strin
     case SCALED_TRIANGLE_MESH_SHAPE_PROXYTYPE: {
       auto& mesh = reinterpret_cast<btScaledTriangleMeshShapeData*>(shape)->m_trimeshShapeData;
       triangle_mesh(mesh, what);
-      // Without parts the importer scales a mesh it did not build (none).
-      if (mesh.m_meshInterface.m_numMeshParts < 1) {
-        blocks_.fail(what + " (a scaled triangle mesh) has no mesh parts");
-      }
       break;
     }
     case GIMPACT_SHAPE_PROXYTYPE:
