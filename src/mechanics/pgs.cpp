@@ -36,6 +36,15 @@ void check_settings(const LcpProblem& p, const PgsSettings& s, const VecX& impul
   }
 }
 
+// The rows whose impulse exceeds the limit (|λ_i| / s_i > limit), ascending.
+std::vector<Eigen::Index> rows_over(const LcpProblem& p, const VecX& impulse, double limit) {
+  std::vector<Eigen::Index> rows;
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    if (std::abs(impulse[i]) / p.residual_scale[i] > limit) rows.push_back(i);
+  }
+  return rows;
+}
+
 std::vector<Eigen::Index> rows_not_finite(const VecX& impulse, const VecX& violation) {
   std::vector<Eigen::Index> rows;
   for (Eigen::Index i = 0; i < impulse.size(); ++i) {
@@ -112,7 +121,12 @@ class PgsRun {
       if (auto done = iterate(k)) return finish(*done);
     }
     violation_ = violations(p_, impulse_);
+    // The last window's growth, then the whole solve's: subspace jumps restart the window, and
+    // where λ climbs through many of them only the whole climb shows its direction.
     if (snapshot_ != impulse_ && proves_infeasible(impulse_ - snapshot_)) {
+      return finish(PgsOutcome::infeasible);
+    }
+    if (start_ != impulse_ && proves_infeasible(impulse_ - start_)) {
       return finish(PgsOutcome::infeasible);
     }
     return finish(PgsOutcome::max_iterations);
@@ -142,6 +156,7 @@ class PgsRun {
       }
     }
     snapshot_ = impulse_;
+    start_ = impulse_;
     return std::nullopt;
   }
 
@@ -205,11 +220,23 @@ class PgsRun {
   PgsResult finish(PgsOutcome outcome) {
     const WorstResidual worst = worst_residual(p_, violation_, impulse_);
     if (std::isnan(worst.residual)) outcome = PgsOutcome::not_finite;
+    // A solution, or the best iterate, that needs more than the limit anywhere cannot be met
+    // within it either.
+    if (outcome == PgsOutcome::converged || outcome == PgsOutcome::max_iterations) {
+      std::vector<Eigen::Index> over = rows_over(p_, impulse_, s_.impulse_limit);
+      if (!over.empty()) {
+        outcome = PgsOutcome::infeasible;
+        result_.beyond_impulse_limit = true;
+        result_.involved_rows = std::move(over);
+      }
+    }
     result_.outcome = outcome;
     result_.residual_um = worst.residual;
     result_.worst_row = worst.row;
     result_.roundoff_um = violation_roundoff_um(p_, impulse_);
-    if (outcome == PgsOutcome::infeasible) result_.involved_rows = result_.certificate.rows;
+    if (outcome == PgsOutcome::infeasible && result_.involved_rows.empty()) {
+      result_.involved_rows = result_.certificate.rows;
+    }
     if (outcome == PgsOutcome::not_finite && result_.involved_rows.empty()) {
       result_.involved_rows = rows_not_finite(impulse_, violation_);
     }
@@ -225,6 +252,7 @@ class PgsRun {
   std::vector<GaussSeidelUnit> units_;
   VecX violation_;
   VecX snapshot_;   ///< λ at the start of the growth window
+  VecX start_;      ///< λ where the sweeps began
   int window_ = 0;  ///< sweeps in the growth window
   PgsResult result_;
 };

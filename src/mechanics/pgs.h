@@ -26,7 +26,11 @@
 // certificate (lcp_certificate.h) proves that no λ can meet that rule, at max_iterations (sweeps
 // and subspace conjugate-gradient iterations together: each is about one product with W, so the
 // limit bounds a step's time), or when a number is not finite. The λ left in `impulse` is the
-// last iterate in every case.
+// last iterate in every case. An impulse limit (solver.max_contact_force) makes a step whose
+// solution, or last iterate, needs more than it on some row infeasible too: near a trap (a
+// filopodium squeezed between surfaces that barely give) W d is small rather than zero, the
+// certificate's bound stays far below the forces the iterates reach, and only a limit on the
+// forces themselves says that the step cannot be met.
 //
 // One step of the constraint layer, as the stepper uses it:
 //     Compliance compliance(rows, components, h);            // W = h Σ H_c A_c⁻¹ H_cᵀ
@@ -59,7 +63,10 @@ struct PgsSettings {
   /// Eigenvalues of a scaled equality block (unit diagonal) at or below this are its null
   /// space: dropped from its pseudo-inverse and tested as infeasibility certificates.
   double block_rank_tolerance = 1e-12;
-  /// See CertificateSettings [pN·s]; +∞: only W d = 0 proves infeasibility.
+  /// The most impulse one row may carry, |λ_i| / s_i [pN·s] (solver.max_contact_force × h): a
+  /// certificate whose lower bound exceeds it proves infeasibility (CertificateSettings), and
+  /// so does a solution, or the last iterate at max_iterations, that exceeds it on some row
+  /// (those rows are then the ones involved). +∞: only W d = 0 proves infeasibility.
   double impulse_limit = std::numeric_limits<double>::infinity();
 
   double threshold_um() const { return tolerance * contact_distance_um; }
@@ -68,7 +75,7 @@ struct PgsSettings {
 enum class PgsOutcome {
   converged,       ///< every row's residual ≤ threshold
   max_iterations,  ///< stopped at the sweep limit, not converged (counted, reported)
-  infeasible,      ///< a certificate proves that no λ meets the rule (rows named)
+  infeasible,      ///< no λ within impulse_limit meets the rule: a certificate or λ shows it
   not_finite,      ///< NaN or Inf in W, δ_free, the residual scales or λ (rows named)
 };
 
@@ -86,11 +93,15 @@ struct PgsResult {
   /// threshold (impulses that cancel) is not a solution.
   double roundoff_um = 0;
   Eigen::Index worst_row = -1;  ///< where residual_um is; -1 for an empty problem
-  /// infeasible: the certificate's rows; not_finite: the rows with a non-finite number.
+  /// infeasible: the rows beyond impulse_limit, else the certificate's rows; not_finite: the
+  /// rows with a non-finite number.
   std::vector<Eigen::Index> involved_rows;
   /// The last certificate evaluated (for infeasible, the proof; for max_iterations, the best
   /// evidence: its impulse_lower_bound says how large λ would have to become).
   InfeasibilityCertificate certificate;
+
+  /// infeasible because λ exceeds impulse_limit (not by a certificate).
+  bool beyond_impulse_limit = false;
 
   bool converged() const { return outcome == PgsOutcome::converged; }
 };

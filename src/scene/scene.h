@@ -106,6 +106,9 @@ struct SolverSettings {
   double filopodium_min_damping_ratio = 0.0;
   /// A node moving farther in one step stops the run as diverged [µm]; > 0
   double max_step_motion_um = 2.0;
+  /// The largest force one constraint row may carry [pN]; a step that would need more cannot
+  /// be met (solver.on_infeasible). > 0
+  double max_contact_force_pn = 1e6;
   InfeasiblePolicy on_infeasible = InfeasiblePolicy::continue_run;
   bool operator==(const SolverSettings&) const = default;
 };

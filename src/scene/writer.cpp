@@ -223,6 +223,7 @@ std::string write_resolved_scene(const Scene& s) {
       << "\nmin_damping_ratio = " << num(v.min_damping_ratio)
       << "\nfilopodium_min_damping_ratio = " << num(v.filopodium_min_damping_ratio)
       << "\nmax_step_motion = " << q(v.max_step_motion_um, Dimension::length)
+      << "\nmax_contact_force = " << q(v.max_contact_force_pn, Dimension::force)
       << "\non_infeasible = \"" << (v.on_infeasible == InfeasiblePolicy::stop ? "stop" : "continue")
       << "\"\n";
   out << "\n[medium]\nviscosity = " << q(s.medium.viscosity_pa_s, Dimension::viscosity) << "\n";

@@ -13,6 +13,7 @@
 #include "common/random.h"
 #include "common/state_archive.h"
 #include "common/stopwatch.h"
+#include "common/units.h"
 #include "mechanics/compliance.h"
 #include "mechanics/constraint_warm_start.h"
 #include "mechanics/lcp_problem.h"
@@ -37,6 +38,7 @@ struct Simulation::Impl {
   void measure_contacts();
   void make_rows();
   PgsResult solve_rows();
+  void cap_impulses(const LcpProblem& problem);
   void record_response(const PgsResult& result);
   void finish_record();
   std::string cells_of(const std::vector<int>& components) const;
@@ -92,6 +94,7 @@ Simulation::Impl::Impl(const Scene& s, const Geometry& g)
   pgs.tolerance = s.solver.tolerance;
   pgs.contact_distance_um = s.solver.contact_distance_um;
   pgs.max_iterations = s.solver.max_iterations;
+  pgs.impulse_limit = s.solver.max_contact_force_pn * s.info.time_step_s;
 }
 
 StepTime Simulation::Impl::time() const {
@@ -158,10 +161,24 @@ PgsResult Simulation::Impl::solve_rows() {
                          ": NaN or Inf in the constraint problem of " +
                          cells_of(components_of(rows, result.involved_rows)));
   }
+  if (result.outcome == PgsOutcome::infeasible) cap_impulses(problem);
   compliance.apply_correction(impulse, model.components());
   memory.remember(rows, impulse);
   violation_after = violations(problem, impulse);
   return result;
+}
+
+// An infeasible step that goes on (solver.on_infeasible = "continue") does so with its impulses
+// scaled down, all by one factor, until no row carries more than solver.max_contact_force:
+// where the constraints cannot be met the surfaces give way, the roots stretch, but nothing is
+// thrown by forces no cell can exert. A step certified without such forces (cores driven into
+// each other) keeps the best λ found.
+void Simulation::Impl::cap_impulses(const LcpProblem& problem) {
+  double largest = 0;
+  for (Eigen::Index i = 0; i < impulse.size(); ++i) {
+    largest = std::max(largest, std::abs(impulse[i]) / problem.residual_scale[i]);
+  }
+  if (largest > pgs.impulse_limit) impulse *= pgs.impulse_limit / largest;
 }
 
 // The response's figures, and what an infeasible or unconverged step does (simulation.h).
@@ -183,17 +200,23 @@ void Simulation::Impl::record_response(const PgsResult& result) {
       involved.push_back(c.b.component);
     }
     record.infeasible_cells = cells_of(involved);
+    const std::string why =
+        result.beyond_impulse_limit
+            ? "no forces within solver.max_contact_force = " +
+                  format_quantity(scene.solver.max_contact_force_pn, Dimension::force) +
+                  " per row meet them: a filopodium trapped, or squeezed between surfaces that "
+                  "barely give"
+            : "cores driven into each other or a filopodium trapped";
     if (scene.solver.on_infeasible == InfeasiblePolicy::stop) {
       throw NumericalError("step " + std::to_string(step) +
                            ": the constraints cannot all be met (" + record.infeasible_cells +
-                           "): cores driven into each other or a filopodium trapped, and "
-                           "solver.on_infeasible = \"stop\"");
+                           "): " + why + ", and solver.on_infeasible = \"stop\"");
     }
     if (!warned_infeasible) {
       log_warning("step " + std::to_string(step) + ": the constraints cannot all be met (" +
-                  record.infeasible_cells +
-                  "): cores driven into each other or a filopodium trapped; the run goes on "
-                  "with the best forces found, and steps.csv counts such steps");
+                  record.infeasible_cells + "): " + why +
+                  "; the run goes on with the best forces found, capped at "
+                  "solver.max_contact_force, and steps.csv counts such steps");
       warned_infeasible = true;
     }
   } else if (!result.converged() && !warned_unconverged) {

@@ -7,9 +7,10 @@
 //   response  root and contact rows, W = h Σ H A⁻¹ Hᵀ, projected Gauss–Seidel, correction
 //             (only when there are rows).
 // Non-convergence and infeasible steps are recorded (and logged, naming the cells) and the run
-// goes on with the best λ found, unless solver.on_infeasible = "stop", which makes an
-// infeasible step throw; numerical failure (a factorisation, NaN, a node moving farther than
-// solver.max_step_motion in one step: motion_guard.h) throws.
+// goes on with the best λ found (an infeasible step's scaled down to solver.max_contact_force),
+// unless solver.on_infeasible = "stop", which makes an infeasible step throw; numerical failure (a
+// factorisation, NaN, a node moving farther than solver.max_step_motion in one step:
+// motion_guard.h) throws.
 #include <memory>
 #include <vector>
 

@@ -188,6 +188,33 @@ TEST(PgsInfeasible, ImpulseLimitTurnsAHopelessSqueezeIntoAReport) {
       solved.iterations);
 }
 
+// The same squeeze solved (subspace steps), against a limit: a solution that needs more than
+// the limit on some row is infeasible within it, naming those rows, whatever certificate the
+// sweeps saw; under a limit above it, the same solve converges.
+TEST(PgsInfeasible, ASolutionBeyondTheImpulseLimitIsInfeasibleWithinIt) {
+  Line line({50.0, 5e7, 5e7});
+  line.contact(1, 0, 0.0075);
+  line.contact(0, 2, 0.0075);
+  const LcpProblem p = line.problem();
+  const double needed = solve_lcp_by_enumeration(p).impulse.cwiseAbs().maxCoeff();
+
+  PgsSettings below = settings();
+  below.impulse_limit = 0.5 * needed;
+  VecX lambda;
+  const PgsResult flagged = solve_pgs(p, below, lambda);
+  EXPECT_EQ(flagged.outcome, PgsOutcome::infeasible);
+  EXPECT_TRUE(flagged.beyond_impulse_limit);
+  EXPECT_EQ(flagged.involved_rows, (std::vector<Eigen::Index>{0, 1}));
+  EXPECT_NEAR(lambda.cwiseAbs().maxCoeff(), needed, 1e-9 * needed);  // λ is the solution
+
+  PgsSettings above = settings();
+  above.impulse_limit = 2 * needed;
+  VecX lambda2;
+  const PgsResult solved = solve_pgs(p, above, lambda2);
+  EXPECT_EQ(solved.outcome, PgsOutcome::converged);
+  EXPECT_FALSE(solved.beyond_impulse_limit);
+}
+
 // m rows, 2 equality + 6 contacts; d ≥ 0 on the contacts, supported on 3 random rows, is the
 // only null direction of W (B = (I − d dᵀ/|d|²) B₀ with B₀: m × (m + 4), so that W is
 // otherwise well conditioned), and qᵀd < 0.

@@ -39,6 +39,7 @@ min_mass_ratio = 0.02
 min_damping_ratio = 3
 filopodium_min_damping_ratio = 1.5
 max_step_motion = "1.5 um"
+max_contact_force = "20 nN"
 on_infeasible = "stop"
 
 [medium]

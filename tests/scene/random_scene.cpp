@@ -427,6 +427,9 @@ std::string random_scene_text(std::uint64_t seed) {
   if (d.chance()) out << "min_damping_ratio = " << number(d.real(0, 5)) << "\n";
   if (d.chance()) out << "filopodium_min_damping_ratio = " << number(d.real(0, 5)) << "\n";
   if (d.chance()) out << "max_step_motion = " << quantity(d.real(0.1, 5), kLength, d) << "\n";
+  if (d.chance()) {
+    out << "max_contact_force = " << quantity(d.real(1e3, 1e7), kForce, d) << "\n";
+  }
   if (d.chance()) out << "on_infeasible = " << (d.chance() ? "\"stop\"" : "\"continue\"") << "\n";
 
   if (d.chance()) {

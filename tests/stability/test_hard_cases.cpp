@@ -19,6 +19,7 @@
 #include "app/process.h"
 #include "pipeline/small_scene.h"
 #include "scene/loader.h"
+#include "support/file_contents.h"
 #include "support/run_outputs.h"
 #include "support/test_paths.h"
 
@@ -125,6 +126,72 @@ TEST(HardCaseInput, ACoreThatTakesEveryNodeIsAClearError) {
   EXPECT_NE(r.err.find("trajectory.core_radius"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("takes in the whole body"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A filopodium trapped between a wall and a driven core (scenes/hard/trapped_filopodium.toml):
+// once the two close to less than its diameter, no forces a cell can exert meet the
+// constraints. As the scene says (solver.on_infeasible = "stop"), the run ends there with exit
+// code 1 and a message naming both cells and the force limit, keeping every frame written.
+TEST(HardCaseTrapped, StopsNamingBothCellsAndKeepsTheFramesWritten) {
+  const fs::path out = fresh_folder("hard-trapped-stop") / "out";
+  const ProcessResult r =
+      run_filosim({"run", hard_scene("trapped_filopodium").string(), "-o", out.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  for (const char* part : {"cell-1", "cell-2", "max_contact_force", "on_infeasible = \"stop\""}) {
+    EXPECT_NE(r.err.find(part), std::string::npos) << part << " in " << r.err;
+  }
+  std::ifstream report_file(out / "run.json");
+  const nlohmann::json report = nlohmann::json::parse(report_file);
+  EXPECT_FALSE(report["complete"].get<bool>());
+  EXPECT_NE(report["error"].get<std::string>().find("cannot all be met"), std::string::npos);
+  const long steps = report["mechanics"]["steps"].get<long>();
+  EXPECT_GT(steps, 100);  // the trap closes late in the run, not at its start
+  const std::vector<int> frames = mesh_frames(out);
+  ASSERT_FALSE(frames.empty());
+  EXPECT_EQ(frames.back(), static_cast<int>(steps / 10));  // every finished frame, 10 steps each
+  for (const int f : frames) {
+    for (const AuditChain& c : read_mesh_frame(out, f).chains) {
+      EXPECT_TRUE(c.nodes.allFinite()) << "frame " << f;
+    }
+  }
+}
+
+// The same trap with solver.on_infeasible = "continue": the run goes on with its forces capped
+// at solver.max_contact_force, so the filopodium is crushed into the surfaces rather than
+// thrown out of the domain (before the cap: 1e9 pN in one step, then a node 21 µm away), and
+// every such step is counted.
+TEST(HardCaseTrapped, ContinuesWithCappedForcesAndCountsTheSteps) {
+  const fs::path dir = fresh_folder("hard-trapped-continue");
+  std::string scene = file_contents(hard_scene("trapped_filopodium"));
+  const std::string stop = "\non_infeasible = \"stop\"";  // the key, not the comment
+  scene.replace(scene.find(stop), stop.size(), "\non_infeasible = \"continue\"");
+  const fs::path out = dir / "out";
+  const ProcessResult r =
+      run_filosim({"run", write_text(dir, "scene.toml", scene).string(), "-o", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("capped at solver.max_contact_force"), std::string::npos) << r.err;
+  std::ifstream report_file(out / "run.json");
+  const nlohmann::json report = nlohmann::json::parse(report_file);
+  EXPECT_TRUE(report["complete"].get<bool>());
+  const nlohmann::json& m = report["mechanics"];
+  const long infeasible = m["infeasible_steps"].get<long>();
+  EXPECT_GT(infeasible, 0);
+  EXPECT_LT(infeasible, m["steps"].get<long>() / 2);  // only once the trap has closed
+  const Scene parsed = load_scene(hard_scene("trapped_filopodium"));
+  const Vec3 low = parsed.info.domain_min_um - Vec3::Constant(5.0);
+  const Vec3 high = parsed.info.domain_max_um + Vec3::Constant(5.0);
+  for (const int f : mesh_frames(out)) {
+    for (const AuditChain& c : read_mesh_frame(out, f).chains) {
+      ASSERT_TRUE(c.nodes.allFinite()) << "frame " << f;
+      EXPECT_GE((c.nodes.colwise() - low).minCoeff(), 0) << "frame " << f;
+      EXPECT_GE((-(c.nodes.colwise() - high)).minCoeff(), 0) << "frame " << f;
+    }
+  }
+  EXPECT_LT(m["max_attachment_error_um"].get<double>(), 1.0);
+  EXPECT_LT(column_max(out / "steps.csv", "total_normal_force_pN"), 1e8);
+  EXPECT_LT(column_max(out / "steps.csv", "elastic_energy"), 1e7);
+  std::printf("trapped, continued: %ld of %ld steps infeasible, attachment error %.3f um\n",
+              infeasible, m["steps"].get<long>(), m["max_attachment_error_um"].get<double>());
 }
 
 // The same for a mesh body, whose extent the loader does not know: the error comes once the

@@ -114,6 +114,7 @@ void read_solver(TableReader& root, Scene& scene) {
     s.on_infeasible = *policy == "stop" ? InfeasiblePolicy::stop : InfeasiblePolicy::continue_run;
   }
   s.max_step_motion_um = positive_quantity(t, "max_step_motion", Dimension::length, 2.0);
+  s.max_contact_force_pn = positive_quantity(t, "max_contact_force", Dimension::force, 1e6);
   t.finish();
 }
 
