@@ -2,6 +2,7 @@
 // valid inputs of every encoding each reader knows, made with the project's own writers where it
 // has them, so that the fuzzers start from deep inside each format. Usage: fuzz_seeds DIR
 // (writes DIR/<target>/...).
+#include <BulletCollision/Gimpact/btGImpactShape.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <array>
@@ -158,6 +159,46 @@ std::string bullet(const Cube& cube) {
                      static_cast<std::size_t>(serializer.getCurrentBufferSize()));
 }
 
+// The other shapes the importer converts, each a static object with a name: convex hull,
+// multi-sphere, capsule, cylinder, cone, a scaled triangle mesh (16-bit indices) and a GImpact
+// mesh, so that the fuzzer starts from every struct the .bullet check reads.
+std::string bullet_shapes(const Cube& cube) {
+  btConvexHullShape hull;
+  for (int v = 0; v < cube.points.cols(); ++v) {
+    hull.addPoint(btVector3(cube.points(0, v), cube.points(1, v), cube.points(2, v)));
+  }
+  const btVector3 centres[2] = {{0, 0, 0}, {1, 0, 0}};
+  const btScalar radii[2] = {0.5, 0.25};
+  btMultiSphereShape spheres(centres, radii, 2);
+  btCapsuleShapeX capsule(0.5, 2.0);
+  btCylinderShapeZ cylinder(btVector3(1, 1, 2));
+  btConeShape cone(0.5, 1.0);
+  btTriangleMesh triangles(false, false);
+  for (const auto& f : cube_faces()) {
+    btVector3 v[3];
+    for (int i = 0; i < 3; ++i) {
+      v[i] = btVector3(cube.points(0, f[i]), cube.points(1, f[i]), cube.points(2, f[i]));
+    }
+    triangles.addTriangle(v[0], v[1], v[2]);
+  }
+  btBvhTriangleMeshShape mesh(&triangles, true);
+  btScaledBvhTriangleMeshShape scaled(&mesh, btVector3(2, 2, 2));
+  btGImpactMeshShape gimpact(&triangles);
+  btCollisionShape* shapes[] = {&hull, &spheres, &capsule, &cylinder, &cone, &scaled, &gimpact};
+  btCollisionObject objects[std::size(shapes)];
+  btDefaultSerializer serializer;
+  serializer.startSerialization();
+  for (std::size_t i = 0; i < std::size(shapes); ++i) {
+    objects[i].setCollisionShape(shapes[i]);
+    serializer.registerNameForPointer(&objects[i], i % 2 ? "odd" : "even");
+    shapes[i]->serializeSingleShape(&serializer);
+    objects[i].serializeSingleObject(&serializer);
+  }
+  serializer.finishSerialization();
+  return std::string(reinterpret_cast<const char*>(serializer.getBufferPointer()),
+                     static_cast<std::size_t>(serializer.getCurrentBufferSize()));
+}
+
 // A small Gaussian bead, as 8-bit, 16-bit and float stacks.
 void psf_seeds(const fs::path& dir) {
   const Vec3i dims(9, 7, 5);
@@ -206,6 +247,7 @@ int main(int argc, char** argv) {
   write(dir / "stl/ascii.stl", ascii_stl(cube));
   write(dir / "stl/binary.stl", binary_stl(cube));
   write(dir / "bullet/objects.bullet", bullet(cube));
+  write(dir / "bullet/shapes.bullet", bullet_shapes(cube));
   psf_seeds(dir / "psf");
   return 0;
 }
