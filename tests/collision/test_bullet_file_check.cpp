@@ -20,12 +20,13 @@
 namespace filosim {
 namespace {
 
-// One static object of `shape`, as btDefaultSerializer writes it: the shape's chunks, chunk
-// "COBJ", then "DNA1".
-std::string serialized(btCollisionShape& shape) {
+// One static object of `shape`, as btDefaultSerializer writes it: the shape's chunks (with its
+// name's where it has one), chunk "COBJ", then "DNA1".
+std::string serialized(btCollisionShape& shape, const char* name = nullptr) {
   btCollisionObject object;
   object.setCollisionShape(&shape);
   btDefaultSerializer serializer;
+  if (name) serializer.registerNameForPointer(&shape, name);
   serializer.startSerialization();
   shape.serializeSingleShape(&serializer);
   object.serializeSingleObject(&serializer);
@@ -157,8 +158,8 @@ std::size_t mesh_part(const std::string& mesh) {
   return 0;
 }
 
-// A static compound of a box and a sphere: the compound's chunk "SHAP", its children's array
-// "ARAY", the children's "SHAP"s, "COBJ".
+// A static compound of a box and a sphere, named "compound": the compound's chunk "SHAP" (the
+// first), its children's array "ARAY", the name, the children's "SHAP"s, "COBJ".
 struct Compound {
   std::string bytes;
   Chunk shape, children;
@@ -170,10 +171,13 @@ Compound serialized_compound() {
   btCompoundShape compound;
   compound.addChildShape(btTransform::getIdentity(), &box);
   compound.addChildShape(btTransform::getIdentity(), &sphere);
-  Compound c{serialized(compound), {}, {}};
-  const std::vector<Chunk> all = chunks(c.bytes);
-  c.shape = all.at(0);
-  c.children = all.at(1);
+  Compound c{serialized(compound, "compound"), {}, {}};
+  for (const Chunk& chunk : chunks(c.bytes)) {
+    if (chunk.code == "SHAP" && c.shape.code.empty()) c.shape = chunk;
+    if (chunk.code == "ARAY" && chunk.length == 2 * sizeof(btCompoundShapeChildData)) {
+      c.children = chunk;
+    }
+  }
   return c;
 }
 
@@ -183,6 +187,7 @@ TEST(BulletFileCheck, ACompoundChildThatNamesNoChunkIsRefused) {
   const Compound good = serialized_compound();
   ASSERT_EQ(good.shape.code, "SHAP");
   ASSERT_EQ(good.children.code, "ARAY");
+  ASSERT_NE(good.bytes.find(std::string("compound", 9)), std::string::npos) << "no name chunk";
   EXPECT_EQ(load_error(good.bytes), "");
   const std::size_t child = good.children.data + offsetof(btCompoundShapeChildData, m_childShape);
   std::string bad = good.bytes;
@@ -190,6 +195,18 @@ TEST(BulletFileCheck, ACompoundChildThatNamesNoChunkIsRefused) {
   EXPECT_NE(load_error(bad).find("child 1 of shape 1 points to none of the file's chunks"),
             std::string::npos)
       << load_error(bad);
+  // Found next: a child pointer to the compound's name (a block of characters, not aligned).
+  int names = 0;
+  for (const Chunk& chunk : chunks(good.bytes)) {
+    if (good.bytes.compare(chunk.data, 9, std::string("compound", 9)) != 0) continue;
+    ++names;
+    std::string name = good.bytes;
+    put(name, child, chunk.old);
+    EXPECT_NE(load_error(name).find("child 1 of shape 1 points to a name, not to structs"),
+              std::string::npos)
+        << load_error(name);
+  }
+  EXPECT_EQ(names, 1);
   std::string itself = good.bytes;
   put(itself, child + sizeof(btCompoundShapeChildData), good.shape.old);
   EXPECT_NE(load_error(itself).find("child 2 of shape 1 is a compound shape that holds itself"),

@@ -15,7 +15,8 @@ namespace filosim {
 
 /// One block: a chunk's structs as bParse stored them, or a name in the file's own bytes.
 struct BulletBlock {
-  long bytes = 0;  ///< its length in memory [bytes] (a name: its chunk's, '\0' at the end)
+  long bytes = 0;     ///< its length in memory [bytes] (a name: its chunk's, '\0' at the end)
+  bool name = false;  ///< a name: characters in the file's bytes, not aligned for any struct
 };
 
 /// The blocks by start address, and the checks built on them. Every failure is an InputError at
@@ -25,10 +26,11 @@ class BulletBlocks {
   explicit BulletBlocks(const SourceLocation& where) : where_(where) {}
 
   /// Records the block at `address`, replacing one recorded there before.
-  void set(const void* address, long bytes) { blocks_[address] = BulletBlock{bytes}; }
+  void set(const void* address, BulletBlock block) { blocks_[address] = block; }
 
-  /// Whether `data` starts a block that holds `count` >= 0 elements of T; false where it is null.
-  /// Fails (naming `what`) where it is not null and starts no block or a shorter one.
+  /// Whether `data` starts a block of structs that holds `count` >= 0 elements of T; false where
+  /// it is null. Fails (naming `what`) where it is not null and starts no block, a name or a
+  /// shorter block.
   template <typename T>
   bool holds(const T* data, long count, const std::string& what) const {
     return holds_bytes(data, count, static_cast<long>(sizeof(T)), what);
@@ -41,6 +43,8 @@ class BulletBlocks {
   [[noreturn]] void fail(const std::string& what) const;
 
  private:
+  const BulletBlock& block(const void* data, const std::string& what) const;
+
   const SourceLocation& where_;
   std::unordered_map<const void*, BulletBlock> blocks_;
 };

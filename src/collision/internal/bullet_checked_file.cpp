@@ -48,7 +48,7 @@ BulletBlocks CheckedBulletFile::blocks(const SourceLocation& where) {
   int next_chunk = 0, next_shape = 0, next_object = 0, next_body = 0;
   const auto set_own = [&](const btAlignedObjectArray<bParse::bStructHandle*>& list, int& next,
                            long bytes) {
-    if (next < list.size()) blocks.set(list[next++], bytes);
+    if (next < list.size()) blocks.set(list[next++], {bytes, false});
   };
   const bool wide = mFileBuffer[7] == '-';
   const long header = wide ? 24 : 20;
@@ -61,14 +61,16 @@ BulletBlocks CheckedBulletFile::blocks(const SourceLocation& where) {
     if (struct_number >= 0 && next_chunk < m_chunks.size()) {
       const bParse::bChunkInd& chunk = m_chunks[next_chunk++];
       const long bytes = memory_bytes(chunk);
-      blocks.set(chunk.oldPtr, bytes);
+      blocks.set(chunk.oldPtr, {bytes, false});
       if (code == BT_SHAPE_CODE) set_own(m_collisionShapes, next_shape, bytes);
       if (code == BT_COLLISIONOBJECT_CODE) set_own(m_collisionObjects, next_object, bytes);
       if (code == BT_RIGIDBODY_CODE) set_own(m_rigidBodies, next_body, bytes);
     } else if (struct_number < 0) {
       std::uint64_t old = 0;
       std::memcpy(&old, mFileBuffer + at + 8, wide ? 8 : 4);
-      if (void* name = findLibPointer(reinterpret_cast<void*>(old))) blocks.set(name, length);
+      if (void* name = findLibPointer(reinterpret_cast<void*>(old))) {
+        blocks.set(name, {length, true});
+      }
     }
     at += header + length;
   }
