@@ -57,7 +57,11 @@ BulletBlocks CheckedBulletFile::blocks(const SourceLocation& where) {
     std::memcpy(&code, mFileBuffer + at, 4);
     std::memcpy(&length, mFileBuffer + at + 4, 4);
     std::memcpy(&struct_number, mFileBuffer + at + header - 8, 4);
-    if (code == BT_MAKE_ID('D', 'N', 'A', '1') || code == BT_MAKE_ID('E', 'N', 'D', 'B')) break;
+    // Where the parser stops.
+    if (code == BT_MAKE_ID('D', 'N', 'A', '1') || code == BT_MAKE_ID('S', 'D', 'N', 'A') ||
+        code == BT_MAKE_ID('E', 'N', 'D', 'B')) {
+      break;
+    }
     if (struct_number >= 0 && next_chunk < m_chunks.size()) {
       const bParse::bChunkInd& chunk = m_chunks[next_chunk++];
       const long bytes = memory_bytes(chunk);
