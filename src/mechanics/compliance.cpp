@@ -37,6 +37,65 @@ void throw_if_malformed(std::span<const ConstraintRow> rows, std::span<Component
   throw std::invalid_argument(message);
 }
 
+// One component's rows in a column of W being merged (Compliance::scatter_blocks).
+struct Cursor {
+  const std::vector<Eigen::Index>* local;  // the component's rows, ascending
+  const MatX* block;
+  Eigen::Index column;  // the column's position among the component's rows
+  std::size_t next;     // the next of its rows to merge
+};
+
+// Each entry of a column is 0.0 plus the blocks' entries of its row in component order, as
+// merge_any forms it (the same bits): a column of one component (a row on it alone) is a copy,
+// one of two (a root row, a contact between two components) a two-way merge.
+template <class Append>
+void copy_column(const Cursor& c, Append&& append) {
+  for (std::size_t l = 0; l < c.local->size(); ++l) {
+    append(0.0 + (*c.block)(static_cast<Eigen::Index>(l), c.column), (*c.local)[l]);
+  }
+}
+
+template <class Append>
+void merge_columns(const Cursor& a, const Cursor& b, Append&& append) {
+  const std::vector<Eigen::Index>& la = *a.local;
+  const std::vector<Eigen::Index>& lb = *b.local;
+  std::size_t i = 0, k = 0;
+  while (i < la.size() || k < lb.size()) {
+    if (k == lb.size() || (i < la.size() && la[i] < lb[k])) {
+      append(0.0 + (*a.block)(static_cast<Eigen::Index>(i), a.column), la[i]);
+      ++i;
+    } else if (i == la.size() || lb[k] < la[i]) {
+      append(0.0 + (*b.block)(static_cast<Eigen::Index>(k), b.column), lb[k]);
+      ++k;
+    } else {
+      append((0.0 + (*a.block)(static_cast<Eigen::Index>(i), a.column)) +
+                 (*b.block)(static_cast<Eigen::Index>(k), b.column),
+             la[i]);
+      ++i;
+      ++k;
+    }
+  }
+}
+
+template <class Append>
+void merge_any(std::vector<Cursor>& cursors, Eigen::Index end, Append&& append) {
+  for (;;) {
+    Eigen::Index row = end;
+    for (const Cursor& c : cursors) {
+      if (c.next < c.local->size()) row = std::min(row, (*c.local)[c.next]);
+    }
+    if (row == end) return;
+    double sum = 0.0;
+    for (Cursor& c : cursors) {  // in component order
+      if (c.next < c.local->size() && (*c.local)[c.next] == row) {
+        sum += (*c.block)(static_cast<Eigen::Index>(c.next), c.column);
+        ++c.next;
+      }
+    }
+    append(sum, row);
+  }
+}
+
 }  // namespace
 
 Compliance::Compliance(std::span<const ConstraintRow> rows, std::span<Component* const> components,
@@ -108,21 +167,24 @@ SparseMatrix Compliance::scatter_blocks(const std::vector<MatX>& blocks) const {
   }
   // Column j of W is the union of the row lists of j's components (each ascending), entries of
   // one row summed in component order: the same bits for any thread count. Built straight into
-  // W's compressed columns, reserved once, by merging those lists (a triplet list of every
-  // block entry, sorted and transposed, was a tenth of a crowded run; sorting each column, a
-  // twelfth of the response; growing separate arrays and copying them into W, 4 % of the
-  // compressed two-cell scene).
+  // W's compressed columns, sized once to that bound, by merging those lists (a triplet list of
+  // every block entry, sorted and transposed, was a tenth of a crowded run; sorting each column,
+  // a twelfth of the response; growing separate arrays and copying them into W, 4 % of the
+  // compressed two-cell scene). The columns of one or two components, nearly all of them, are
+  // copied or merged directly (a search of the cursors for every entry took 2.5 times as long).
   SparseMatrix w(row_count_, row_count_);
-  w.data().reserve(static_cast<Eigen::Index>(bound));
+  w.data().resize(static_cast<Eigen::Index>(bound));
+  double* values = w.valuePtr();
+  int* inner = w.innerIndexPtr();
   int* outer = w.outerIndexPtr();
   outer[0] = 0;
-  struct Cursor {
-    const std::vector<Eigen::Index>* local;  // the component's rows, ascending
-    const MatX* block;
-    Eigen::Index column;  // j's position among the component's rows
-    std::size_t next;     // the next of its rows to merge
-  };
+  int size = 0;
   std::vector<Cursor> cursors;
+  const auto append = [&](double sum, Eigen::Index row) {
+    values[size] = sum;
+    inner[size] = static_cast<int>(row);
+    ++size;
+  };
   for (Eigen::Index j = 0; j < row_count_; ++j) {
     cursors.clear();
     for (int k = member_begin[static_cast<std::size_t>(j)];
@@ -131,23 +193,16 @@ SparseMatrix Compliance::scatter_blocks(const std::vector<MatX>& blocks) const {
       cursors.push_back({&per_component_[touched_[m.touched]].rows,
                          &blocks[static_cast<std::size_t>(m.touched)], m.local, 0});
     }
-    for (;;) {
-      Eigen::Index row = row_count_;
-      for (const Cursor& c : cursors) {
-        if (c.next < c.local->size()) row = std::min(row, (*c.local)[c.next]);
-      }
-      if (row == row_count_) break;
-      double sum = 0.0;
-      for (Cursor& c : cursors) {  // in component order
-        if (c.next < c.local->size() && (*c.local)[c.next] == row) {
-          sum += (*c.block)(static_cast<Eigen::Index>(c.next), c.column);
-          ++c.next;
-        }
-      }
-      w.data().append(sum, row);
+    if (cursors.size() == 1) {
+      copy_column(cursors[0], append);
+    } else if (cursors.size() == 2) {
+      merge_columns(cursors[0], cursors[1], append);
+    } else {
+      merge_any(cursors, row_count_, append);
     }
-    outer[j + 1] = static_cast<int>(w.data().size());
+    outer[j + 1] = size;
   }
+  w.data().resize(size);
   return w;
 }
 
