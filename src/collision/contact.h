@@ -144,6 +144,10 @@ struct Contact {
   bool between_surfaces() const {
     return a.kind == PrimitiveKind::triangle && b.kind == PrimitiveKind::triangle;
   }
+  /// With a filopodium segment on either side.
+  bool with_filopodium() const {
+    return a.kind == PrimitiveKind::segment || b.kind == PrimitiveKind::segment;
+  }
 };
 
 }  // namespace filosim

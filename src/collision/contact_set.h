@@ -9,9 +9,22 @@
 // start, on the last step's corrected positions, are held (every pair the free motion can carry
 // out of sight was close there), and each held pair that detection at the free positions does
 // not report again is measured there by the same routines, whatever its distance
-// (ProximityLayer::measure; a mesh obstacle's face keeps its plane). Of the pairs
-// against one obstacle plane one row is kept (internal/coplanar_rows.h), and of the pairs
-// between two surfaces each triangle's nearest (internal/nearest_pairs.h).
+// (ProximityLayer::measure; a mesh obstacle's face keeps its plane).
+//
+// A held pair with a filopodium whose normal, so measured, points against its normal at the
+// start keeps the start's linearisation instead (ProximityLayer::carry): the start's normal and
+// the points' weights, its gap measured along that normal at the free positions. A filopodium's
+// free motion, under its tip force and without the bodies it touches, can carry a capsule
+// deeper into a body than the body is thick there, or past an edge; measured again, its pairs
+// with the triangles on either side then push it both ways, and the step has no solution short
+// of unbounded forces (the two-cell paper scene compressed to 36 frames at h = 0.02 s: two rows
+// of one segment with normals 0.86 and −0.92 along x, 4.3·10⁵ pN·s each). Pairs whose normal
+// kept its side are measured again like every other: carrying all of a filopodium's pairs gave
+// up the measured geometry where nothing flips, for more sweeps where filopodia slide along
+// each other and an unconverged step where pinned filopodia of physical mass hit a body.
+//
+// Of the pairs against one obstacle plane one row is kept (internal/coplanar_rows.h), and of
+// the pairs between two surfaces each triangle's nearest (internal/nearest_pairs.h).
 //
 //   ContactSet contacts(make_scene_proximity(scene, geometry));
 //   each step: layer().set_positions(...) at the start; hold();
@@ -38,20 +51,28 @@ class ContactSet {
   /// start) for the next measure().
   void hold();
   /// The step's contacts at the layer's current positions (the free ones): the pairs detected
-  /// there, then the held pairs not among them, each plane's and each triangle's rows reduced.
-  /// Valid until the next call.
+  /// there, then the held pairs not among them measured there, a held filopodium pair whose
+  /// normal turned against its start's carried instead, each plane's and each triangle's rows
+  /// reduced. Valid until the next call.
   const std::vector<Contact>& measure();
 
   /// The contacts the last hold() found.
   std::span<const Contact> held() const { return held_; }
   /// How many held pairs the last measure() measured again because detection missed them.
   int remeasured() const { return remeasured_; }
+  /// How many held pairs with a filopodium the last measure() carried in their start's
+  /// linearisation because their normal had turned.
+  int carried() const { return static_cast<int>(carried_.size()); }
 
  private:
   std::unique_ptr<ProximityLayer> layer_;
   std::vector<Contact> held_;
   std::vector<PrimitivePair> found_;  ///< sorted, scratch of measure()
   std::vector<Contact> missed_;
+  std::vector<Contact> held_filopodium_;  ///< scratch of measure(): by pair
+  std::vector<std::size_t> turned_;       ///< scratch: contacts whose normal turned
+  std::vector<Contact> starts_;           ///< scratch: their records at the start
+  std::vector<Contact> carried_;          ///< scratch: those carried
   std::vector<Contact> contacts_;
   int remeasured_ = 0;
 };

@@ -37,6 +37,20 @@ struct ProximityLayer::Impl {
     return components[static_cast<std::size_t>(id)];
   }
 
+  // The two components of an earlier pair; std::out_of_range if the layer lacks either
+  // primitive.
+  std::pair<const ProximityComponent*, const ProximityComponent*> pair_of(const PrimitivePair& p) {
+    const ProximityComponent& a = at(p.component_a);
+    const ProximityComponent& b = at(p.component_b);
+    if (!a.active || !b.active || p.primitive_a < 0 || p.primitive_a >= a.primitive_count() ||
+        p.primitive_b < 0 || p.primitive_b >= b.primitive_count()) {
+      throw std::out_of_range("no primitive pair (" + std::to_string(p.component_a) + ":" +
+                              std::to_string(p.primitive_a) + ", " + std::to_string(p.component_b) +
+                              ":" + std::to_string(p.primitive_b) + ") in the proximity layer");
+    }
+    return {&a, &b};
+  }
+
   // Adds a component built in place by fill(c), which only runs when some enabled class
   // involves the component; nothing is kept if it throws.
   template <class Fill>
@@ -95,11 +109,15 @@ namespace {
 // GJK is given (the bound plus the shapes' margins, squared) stays an ordinary number.
 constexpr double kAnyDistanceUm = 1e9;
 
-// A contact against a mesh face with a's point moved to a's current positions (measure()).
-Contact moved_against_face(const Contact& earlier, const ProximityComponent& a) {
-  const Mat3X& x = a.body ? a.body->positions : a.chain->positions();
+// An earlier contact in its own linearisation at the current positions: each side's point moved
+// with its weights (an obstacle's stays), the normal kept, the gap measured along it.
+Contact carried(const Contact& earlier, const ProximityComponent& a, const ProximityComponent& b) {
   Contact c = earlier;
-  c.a.point_um = c.a.point_at(x);
+  for (auto [side, component] : {std::pair{&c.a, &a}, std::pair{&c.b, &b}}) {
+    if (component->obstacle) continue;
+    side->point_um = side->point_at(component->body ? component->body->positions
+                                                    : component->chain->positions());
+  }
   c.gap_um = c.normal.dot(c.b.point_um - c.a.point_um) - (c.a.radius_um + c.b.radius_um);
   c.used_epa = false;
   return c;
@@ -228,19 +246,19 @@ void ProximityLayer::measure(std::span<const Contact> earlier, std::vector<Conta
   Impl& m = *impl_;
   for (const Contact& e : earlier) {
     const PrimitivePair p = e.primitives();
-    const ProximityComponent& a = m.at(p.component_a);
-    const ProximityComponent& b = m.at(p.component_b);
-    if (!a.active || !b.active || p.primitive_a < 0 || p.primitive_a >= a.primitive_count() ||
-        p.primitive_b < 0 || p.primitive_b >= b.primitive_count()) {
-      throw std::out_of_range("no primitive pair (" + std::to_string(p.component_a) + ":" +
-                              std::to_string(p.primitive_a) + ", " + std::to_string(p.component_b) +
-                              ":" + std::to_string(p.primitive_b) + ") in the proximity layer");
-    }
-    if (b.obstacle && b.obstacle->is_face(p.primitive_b)) {
-      out.push_back(moved_against_face(e, a));
+    const auto [a, b] = m.pair_of(p);
+    if (b->obstacle && b->obstacle->is_face(p.primitive_b)) {
+      out.push_back(carried(e, *a, *b));
     } else if (auto c = narrowphase(m.components, p, m.gjk.local(), kAnyDistanceUm)) {
       out.push_back(*c);
     }
+  }
+}
+
+void ProximityLayer::carry(std::span<const Contact> earlier, std::vector<Contact>& out) const {
+  for (const Contact& e : earlier) {
+    const auto [a, b] = impl_->pair_of(e.primitives());
+    out.push_back(carried(e, *a, *b));
   }
 }
 

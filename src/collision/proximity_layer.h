@@ -89,6 +89,12 @@ class ProximityLayer {
   /// std::out_of_range for a pair whose components or primitives the layer does not have. The
   /// contacts are appended to `out`.
   void measure(std::span<const Contact> earlier, std::vector<Contact>& out);
+  /// The contacts of pairs measured before carried to the current positions in their earlier
+  /// linearisation, in the given order: each side's point moves with its earlier weights (an
+  /// obstacle's stays), the normal stays, and the gap is measured along it, whatever it is now.
+  /// This is the row's own first-order model of the pair (contact_set.h says where it is
+  /// used). Throws std::out_of_range as measure() does. Appended to `out`.
+  void carry(std::span<const Contact> earlier, std::vector<Contact>& out) const;
 
   int component_count() const;
   ComponentKind kind(int component) const;

@@ -28,17 +28,21 @@ MechanicalModel::MechanicalModel(const Scene& scene, const Geometry& geometry) {
     bodies_.push_back(
         std::make_unique<TetBody>(cell.mesh, scene.material(spec.material), settings));
   }
-  const BeamChainSettings chain_settings = beam_chain_settings(scene);
   for (const FilopodiumGeometry& f : geometry.filopodia) {
-    chains_.push_back(std::make_unique<BeamChain>(f, scene.material(f.material), chain_settings));
+    chains_.push_back(
+        std::make_unique<BeamChain>(f, scene.material(f.material), beam_chain_settings(scene, f)));
   }
   for (auto& b : bodies_) components_.push_back(b.get());
   for (auto& c : chains_) components_.push_back(c.get());
 }
 
-BeamChainSettings beam_chain_settings(const Scene& scene) {
-  return {scene.info.time_step_s, scene.solver.min_mass_ratio,
-          scene.solver.filopodium_min_damping_ratio, scene.medium.viscosity_pa_s};
+BeamChainSettings beam_chain_settings(const Scene& scene, const FilopodiumGeometry& f) {
+  // A pinned root leaves the chain a hinge that nothing elastic holds: lightened, a filopodium
+  // under a strong tip force would swing about it by radians in one step (docs/scene-format.md).
+  const double damping_ratio =
+      f.root == RootKind::pinned ? 0.0 : scene.solver.filopodium_min_damping_ratio;
+  return {scene.info.time_step_s, scene.solver.min_mass_ratio, damping_ratio,
+          scene.medium.viscosity_pa_s};
 }
 
 Eigen::Index MechanicalModel::dof_of(int id, int node) const {

@@ -13,8 +13,9 @@
 
 namespace filosim {
 
-/// A scene's settings for its filopodia: time step, mass floor, damping target, medium.
-BeamChainSettings beam_chain_settings(const Scene& scene);
+/// A scene's settings for filopodium f: time step, mass floor, damping target (none for a
+/// pinned root), medium.
+BeamChainSettings beam_chain_settings(const Scene& scene, const FilopodiumGeometry& f);
 
 class MechanicalModel {
  public:

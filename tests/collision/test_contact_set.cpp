@@ -1,6 +1,7 @@
 // Which contacts a step makes rows of (collision/contact_set.h): the pairs held from the step's
-// start are measured again at the new positions by the layer's own routines, a pair found again
-// is not doubled, and each triangle keeps its nearest pair between two surfaces
+// start are measured again at the new positions by the layer's own routines (those with a
+// filopodium whose normal turned keep their start's linearisation), a pair found again is not
+// doubled, and each triangle keeps its nearest pair between two surfaces
 // (internal/nearest_pairs.h).
 #include <gtest/gtest.h>
 
@@ -110,6 +111,7 @@ TEST_F(HeldPairs, AreMeasuredAgainWhereDetectionNoLongerSeesThem) {
   move(set.layer(), shift, lift);
   const std::vector<Contact>& contacts = set.measure();
   EXPECT_EQ(set.remeasured(), static_cast<int>(set.held().size()));
+  EXPECT_EQ(set.carried(), 0);  // no normal turned
   auto far = layer(10.0);
   move(*far, shift, lift);
   std::map<PairKey, Contact> seen;
@@ -126,6 +128,47 @@ TEST_F(HeldPairs, AreMeasuredAgainWhereDetectionNoLongerSeesThem) {
     between_surfaces += c.between_surfaces();
   }
   EXPECT_GT(between_surfaces, 0);
+}
+
+// The filopodium lies across the two bodies' tops; its free motion carries it 1.5 µm down,
+// through both. Measured afresh there, some of its pairs push it on down, out through the
+// bottom; those keep their start's linearisation and push it back up the way it came, by
+// exactly the depth it was carried, and every pair is reported once.
+TEST_F(HeldPairs, AFilopodiumCarriedThroughABodyIsNotPushedOnThroughIt) {
+  ContactSet set(layer(kAlarm));
+  set.hold();
+  std::map<PairKey, Contact> held;
+  for (const Contact& c : set.held()) {
+    if (c.with_filopodium()) held[key_of(c)] = c;
+  }
+  ASSERT_GT(held.size(), 3u);
+  const Vec3 down(0, 0, -1.5);
+  move(set.layer(), Vec3::Zero(), down);
+  std::vector<Contact> pairs;
+  for (const auto& [key, c] : held) pairs.push_back(c);
+  std::vector<Contact> afresh;
+  set.layer().measure(pairs, afresh);
+  std::map<PairKey, bool> turned;
+  int turned_count = 0;
+  for (std::size_t k = 0; k < afresh.size(); ++k) {
+    turned[key_of(afresh[k])] = afresh[k].normal.dot(pairs[k].normal) < 0;
+    turned_count += turned[key_of(afresh[k])];
+  }
+  ASSERT_GT(turned_count, 0);  // the case this guards against does arise here
+
+  const std::vector<Contact>& contacts = set.measure();
+  EXPECT_EQ(set.carried(), turned_count);
+  std::map<PairKey, int> count;
+  for (const Contact& c : contacts) {
+    ++count[key_of(c)];
+    if (!held.count(key_of(c))) continue;
+    const Contact& h = held[key_of(c)];
+    EXPECT_GE(c.normal.dot(h.normal), 0);
+    if (!turned[key_of(c)]) continue;
+    EXPECT_LT((c.normal - h.normal).norm(), 1e-15);
+    EXPECT_NEAR(c.gap_um, h.gap_um + h.normal.dot(h.b.component == 2 ? down : Vec3(-down)), 1e-12);
+  }
+  for (const auto& [key, n] : count) EXPECT_EQ(n, 1);
 }
 
 // The gap of a held pair with a filopodium, measured at slightly moved positions, changes to

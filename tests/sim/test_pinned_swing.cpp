@@ -51,7 +51,7 @@ TEST(PinnedSwing, SwingsLikeAPendulumAndSettlesAlongTheForce) {
   const Vec3 axis = start.cross(force).normalized();
   const double length = (fil.rest_positions.rightCols<1>() - fil.rest_positions.col(0)).norm();
 
-  const BeamChain reference(fil, scene.material(fil.material), beam_chain_settings(scene));
+  const BeamChain reference(fil, scene.material(fil.material), beam_chain_settings(scene, fil));
   const double inertia = pivot_inertia(reference, axis);
   const double amplitude = std::acos(start.dot(force.normalized()));
   const double period =
@@ -98,6 +98,22 @@ TEST(PinnedSwing, SwingsLikeAPendulumAndSettlesAlongTheForce) {
   EXPECT_NEAR(measured, period, 0.1 * period);
   // The swing decays (implicit Euler and Rayleigh mass damping), and only decays.
   EXPECT_LT(late, 0.25 * amplitude);
+}
+
+// solver.filopodium_min_damping_ratio lightens a clamped filopodium, not a pinned one: its
+// hinge is held by nothing elastic, and lightened it would swing by radians per step
+// (mechanical_model.h, docs/scene-format.md).
+TEST(PinnedSwing, APinnedRootKeepsItsFloorWholeUnderADampingTarget) {
+  Scene scene = test::validation_scene("pinned_swing.toml");
+  scene.solver.filopodium_min_damping_ratio = 2.0;
+  test::SceneRun run(scene);  // its filopodium material has r_K = 0.1 s for the target to act on
+  FilopodiumGeometry fil = run.geometry().filopodia.at(0);
+  ASSERT_EQ(fil.root, RootKind::pinned);
+  const BeamChain pinned(fil, scene.material(fil.material), beam_chain_settings(scene, fil));
+  EXPECT_EQ(pinned.floor_scale(), 1.0);
+  fil.root = RootKind::clamped;
+  const BeamChain clamped(fil, scene.material(fil.material), beam_chain_settings(scene, fil));
+  EXPECT_LT(clamped.floor_scale(), 1.0);
 }
 
 }  // namespace
