@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "collision/internal/coplanar_rows.h"
 #include "collision/internal/nearest_pairs.h"
@@ -17,42 +18,72 @@ void ContactSet::hold() {
   held_.assign(detected.begin(), detected.end());
 }
 
-const std::vector<Contact>& ContactSet::measure() {
-  const std::vector<Contact>& detected = layer_->detect();
-  contacts_.assign(detected.begin(), detected.end());
-  found_.clear();
-  for (const Contact& c : contacts_) found_.push_back(c.primitives());
-  std::sort(found_.begin(), found_.end());
-  missed_.clear();
-  for (const Contact& c : held_) {
-    if (!std::binary_search(found_.begin(), found_.end(), c.primitives())) missed_.push_back(c);
+void ContactSet::carry_all_pairs_of(int component) {
+  if (component < 0 || component >= layer_->component_count()) {
+    throw std::out_of_range("no proximity component " + std::to_string(component));
   }
-  remeasured_ = static_cast<int>(missed_.size());
-  layer_->measure(missed_, contacts_);
-  // A held pair with a filopodium whose normal turned against its start's keeps the start's
-  // linearisation (contact_set.h).
+  carried_components_.resize(static_cast<std::size_t>(layer_->component_count()), 0);
+  carried_components_[static_cast<std::size_t>(component)] = 1;
+}
+
+bool ContactSet::always_carried(const Contact& c) const {
+  const auto of = [this](const ContactSide& s) {
+    return s.kind == PrimitiveKind::segment &&
+           static_cast<std::size_t>(s.component) < carried_components_.size() &&
+           carried_components_[static_cast<std::size_t>(s.component)];
+  };
+  return of(c.a) || of(c.b);
+}
+
+const std::vector<Contact>& ContactSet::measure() {
   const auto by_pair = [](const Contact& x, const Contact& y) {
     return x.primitives() < y.primitives();
   };
+  // The held pairs with a filopodium, by pair: those of an always carried one replace their
+  // detection; the others are carried where their normal turned (contact_set.h).
   held_filopodium_.clear();
   for (const Contact& c : held_) {
     if (c.with_filopodium()) held_filopodium_.push_back(c);
   }
   std::sort(held_filopodium_.begin(), held_filopodium_.end(), by_pair);
-  turned_.clear();
+  const auto held_record = [&](const Contact& c) -> const Contact* {
+    const auto at = std::lower_bound(held_filopodium_.begin(), held_filopodium_.end(), c, by_pair);
+    return at != held_filopodium_.end() && at->primitives() == c.primitives() ? &*at : nullptr;
+  };
+  contacts_.clear();
+  found_.clear();
+  for (const Contact& c : layer_->detect()) {
+    if (always_carried(c) && held_record(c)) continue;
+    contacts_.push_back(c);
+    found_.push_back(c.primitives());
+  }
+  std::sort(found_.begin(), found_.end());
+  missed_.clear();
   starts_.clear();
+  for (const Contact& c : held_) {
+    if (always_carried(c)) {
+      starts_.push_back(c);
+    } else if (!std::binary_search(found_.begin(), found_.end(), c.primitives())) {
+      missed_.push_back(c);
+    }
+  }
+  remeasured_ = static_cast<int>(missed_.size());
+  layer_->measure(missed_, contacts_);
+  turned_.clear();
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
     const Contact& c = contacts_[k];
     if (!c.with_filopodium()) continue;
-    const auto at = std::lower_bound(held_filopodium_.begin(), held_filopodium_.end(), c, by_pair);
-    if (at == held_filopodium_.end() || !(at->primitives() == c.primitives())) continue;
-    if (c.normal.dot(at->normal) >= 0) continue;
+    const Contact* start = held_record(c);
+    if (start == nullptr || c.normal.dot(start->normal) >= 0) continue;
     turned_.push_back(k);
-    starts_.push_back(*at);
+    starts_.push_back(*start);
   }
   carried_.clear();
   layer_->carry(starts_, carried_);
-  for (std::size_t i = 0; i < turned_.size(); ++i) contacts_[turned_[i]] = carried_[i];
+  // The always carried first (appended), then the turned ones in place.
+  const std::size_t always = starts_.size() - turned_.size();
+  for (std::size_t i = 0; i < turned_.size(); ++i) contacts_[turned_[i]] = carried_[always + i];
+  contacts_.insert(contacts_.end(), carried_.begin(), carried_.begin() + static_cast<long>(always));
   keep_one_row_per_plane(contacts_);
   keep_nearest_triangle_pairs(contacts_);
   return contacts_;

@@ -23,6 +23,13 @@
 // up the measured geometry where nothing flips, for more sweeps where filopodia slide along
 // each other and an unconverged step where pinned filopodia of physical mass hit a body.
 //
+// A filopodium whose mass floor is lowered (solver.filopodium_min_damping_ratio) moves so much
+// farther in its free motion that its pairs no longer describe where it can go even when their
+// normals keep their side: pinched between two bodies, it was thrown out of the three-cell paper
+// scene at step 1261. All of its held pairs keep their start's linearisation
+// (carry_all_pairs_of), found again or not; the scene then runs through at the whole floor's PGS
+// work and audits (docs/scene-format.md).
+//
 // Of the pairs against one obstacle plane one row is kept (internal/coplanar_rows.h), and of
 // the pairs between two surfaces each triangle's nearest (internal/nearest_pairs.h).
 //
@@ -47,6 +54,10 @@ class ContactSet {
   ProximityLayer& layer() { return *layer_; }
   const ProximityLayer& layer() const { return *layer_; }
 
+  /// Every held pair with this component (a filopodium) keeps its start's linearisation, its
+  /// normal turned or not, and a detection of the same pair at the free positions is dropped.
+  void carry_all_pairs_of(int component);
+
   /// Holds the pairs within the alarm distance at the layer's current positions (the step's
   /// start) for the next measure().
   void hold();
@@ -61,14 +72,17 @@ class ContactSet {
   /// How many held pairs the last measure() measured again because detection missed them.
   int remeasured() const { return remeasured_; }
   /// How many held pairs with a filopodium the last measure() carried in their start's
-  /// linearisation because their normal had turned.
+  /// linearisation (those of a component always carried, and those whose normal had turned).
   int carried() const { return static_cast<int>(carried_.size()); }
 
  private:
+  bool always_carried(const Contact& c) const;
+
   std::unique_ptr<ProximityLayer> layer_;
   std::vector<Contact> held_;
   std::vector<PrimitivePair> found_;  ///< sorted, scratch of measure()
   std::vector<Contact> missed_;
+  std::vector<char> carried_components_;  ///< per component: carry_all_pairs_of() was called
   std::vector<Contact> held_filopodium_;  ///< scratch of measure(): by pair
   std::vector<std::size_t> turned_;       ///< scratch: contacts whose normal turned
   std::vector<Contact> starts_;           ///< scratch: their records at the start

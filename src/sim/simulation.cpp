@@ -80,6 +80,11 @@ Simulation::Impl::Impl(const Scene& s, const Geometry& g)
     : scene(s), geometry(g), index(s, g), model(s, g) {
   if (auto layer = make_scene_proximity(s, g)) {
     contact_set = std::make_unique<ContactSet>(std::move(layer));
+    // A lightened filopodium moves too far in its free motion for its pairs to be measured
+    // again there (collision/contact_set.h).
+    for (int f = 0; f < model.chain_count(); ++f) {
+      if (model.chain(f).floor_scale() < 1.0) contact_set->carry_all_pairs_of(index.filopodium(f));
+    }
   }
   for (std::size_t c = 0; c < g.cells.size(); ++c) {
     trajectories.emplace_back(g.cells[c].rest_centroid_um, s.cells[c].trajectory.waypoints);

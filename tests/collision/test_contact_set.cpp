@@ -130,6 +130,47 @@ TEST_F(HeldPairs, AreMeasuredAgainWhereDetectionNoLongerSeesThem) {
   EXPECT_GT(between_surfaces, 0);
 }
 
+// A filopodium always carried (a lightened one): every held pair of it keeps its start's normal
+// and weights, its points moved with its sides and its gap measured along that normal, found
+// again or not and reported once; the pairs of two surfaces are measured again as before.
+TEST_F(HeldPairs, AnAlwaysCarriedFilopodiumKeepsEveryPairsStartLinearisation) {
+  ContactSet set(layer(kAlarm));
+  set.carry_all_pairs_of(2);
+  EXPECT_THROW(set.carry_all_pairs_of(3), std::out_of_range);
+  set.hold();
+  std::map<PairKey, Contact> held;
+  int with_filopodium = 0;
+  for (const Contact& c : set.held()) {
+    held[key_of(c)] = c;
+    with_filopodium += c.with_filopodium();
+  }
+  ASSERT_GT(with_filopodium, 3);
+  for (const Vec3& lift : {Vec3(0.01, 0.03, 0.45), Vec3(0.002, 0.001, 0.003)}) {  // away, close
+    const Vec3 shift(0.5, 0.02, -0.01);
+    move(set.layer(), shift, lift);
+    const auto motion = [&](const ContactSide& s) {
+      return s.component == 1 ? shift : s.component == 2 ? lift : Vec3::Zero();
+    };
+    const std::vector<Contact>& contacts = set.measure();
+    EXPECT_EQ(set.carried(), with_filopodium);
+    std::map<PairKey, int> count;
+    int carried = 0;
+    for (const Contact& c : contacts) {
+      ++count[key_of(c)];
+      if (!c.with_filopodium() || !held.count(key_of(c))) continue;
+      const Contact& h = held[key_of(c)];
+      const Vec3 motion_a = motion(h.a), motion_b = motion(h.b);
+      EXPECT_LT((c.normal - h.normal).norm(), 1e-15);
+      EXPECT_LT((c.a.point_um - h.a.point_um - motion_a).norm(), 1e-12);
+      EXPECT_LT((c.b.point_um - h.b.point_um - motion_b).norm(), 1e-12);
+      EXPECT_NEAR(c.gap_um, h.gap_um + h.normal.dot(motion_b - motion_a), 1e-12);
+      ++carried;
+    }
+    EXPECT_EQ(carried, with_filopodium);
+    for (const auto& [key, n] : count) EXPECT_EQ(n, 1);
+  }
+}
+
 // The filopodium lies across the two bodies' tops; its free motion carries it 1.5 µm down,
 // through both. Measured afresh there, some of its pairs push it on down, out through the
 // bottom; those keep their start's linearisation and push it back up the way it came, by
