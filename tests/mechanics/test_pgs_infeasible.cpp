@@ -197,20 +197,21 @@ TEST(PgsInfeasible, ASolutionBeyondTheImpulseLimitIsInfeasibleWithinIt) {
   line.contact(0, 2, 0.0075);
   const LcpProblem p = line.problem();
   const double needed = solve_lcp_by_enumeration(p).impulse.cwiseAbs().maxCoeff();
+  const auto solve_within = [&](double limit, VecX& lambda) {
+    PgsSettings s = settings();
+    s.impulse_limit = limit;
+    return solve_pgs(p, s, lambda);
+  };
 
-  PgsSettings below = settings();
-  below.impulse_limit = 0.5 * needed;
   VecX lambda;
-  const PgsResult flagged = solve_pgs(p, below, lambda);
+  const PgsResult flagged = solve_within(0.5 * needed, lambda);
   EXPECT_EQ(flagged.outcome, PgsOutcome::infeasible);
   EXPECT_TRUE(flagged.beyond_impulse_limit);
   EXPECT_EQ(flagged.involved_rows, (std::vector<Eigen::Index>{0, 1}));
   EXPECT_NEAR(lambda.cwiseAbs().maxCoeff(), needed, 1e-9 * needed);  // λ is the solution
 
-  PgsSettings above = settings();
-  above.impulse_limit = 2 * needed;
   VecX lambda2;
-  const PgsResult solved = solve_pgs(p, above, lambda2);
+  const PgsResult solved = solve_within(2 * needed, lambda2);
   EXPECT_EQ(solved.outcome, PgsOutcome::converged);
   EXPECT_FALSE(solved.beyond_impulse_limit);
 }
