@@ -119,6 +119,17 @@ std::string binary_stl(const Cube& cube) {
   return s;
 }
 
+// The cube's twelve faces as triangles of a Bullet mesh.
+void add_cube_triangles(const Cube& cube, btTriangleMesh& triangles) {
+  for (const auto& f : cube_faces()) {
+    btVector3 v[3];
+    for (int i = 0; i < 3; ++i) {
+      v[i] = btVector3(cube.points(0, f[i]), cube.points(1, f[i]), cube.points(2, f[i]));
+    }
+    triangles.addTriangle(v[0], v[1], v[2]);
+  }
+}
+
 // Static objects of several shapes (box, sphere, plane, a compound, a triangle mesh) and a dynamic
 // body, through Bullet's serializer as in tests/collision/test_obstacles.cpp.
 std::string bullet(const Cube& cube) {
@@ -131,13 +142,7 @@ std::string bullet(const Cube& cube) {
   compound.addChildShape(btTransform::getIdentity(), &sphere);
   btStaticPlaneShape plane(btVector3(0, 0, 1), -10.0);
   btTriangleMesh triangles;
-  for (const auto& f : cube_faces()) {
-    btVector3 v[3];
-    for (int i = 0; i < 3; ++i) {
-      v[i] = btVector3(cube.points(0, f[i]), cube.points(1, f[i]), cube.points(2, f[i]));
-    }
-    triangles.addTriangle(v[0], v[1], v[2]);
-  }
+  add_cube_triangles(cube, triangles);
   btBvhTriangleMeshShape mesh(&triangles, true);
   btCollisionObject fixed, ground, surface;
   fixed.setCollisionShape(&compound);
@@ -174,13 +179,7 @@ std::string bullet_shapes(const Cube& cube) {
   btCylinderShapeZ cylinder(btVector3(1, 1, 2));
   btConeShape cone(0.5, 1.0);
   btTriangleMesh triangles(false, false);
-  for (const auto& f : cube_faces()) {
-    btVector3 v[3];
-    for (int i = 0; i < 3; ++i) {
-      v[i] = btVector3(cube.points(0, f[i]), cube.points(1, f[i]), cube.points(2, f[i]));
-    }
-    triangles.addTriangle(v[0], v[1], v[2]);
-  }
+  add_cube_triangles(cube, triangles);
   btBvhTriangleMeshShape mesh(&triangles, true);
   btScaledBvhTriangleMeshShape scaled(&mesh, btVector3(2, 2, 2));
   btGImpactMeshShape gimpact(&triangles);
