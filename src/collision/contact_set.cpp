@@ -1,6 +1,7 @@
 #include "collision/contact_set.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -83,7 +84,8 @@ const std::vector<Contact>& ContactSet::measure() {
   // The always carried first (appended), then the turned ones in place.
   const std::size_t always = starts_.size() - turned_.size();
   for (std::size_t i = 0; i < turned_.size(); ++i) contacts_[turned_[i]] = carried_[always + i];
-  contacts_.insert(contacts_.end(), carried_.begin(), carried_.begin() + static_cast<long>(always));
+  contacts_.insert(contacts_.end(), carried_.begin(),
+                   carried_.begin() + static_cast<std::ptrdiff_t>(always));
   keep_one_row_per_plane(contacts_);
   keep_nearest_triangle_pairs(contacts_);
   return contacts_;
