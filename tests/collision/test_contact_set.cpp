@@ -130,6 +130,25 @@ TEST_F(HeldPairs, AreMeasuredAgainWhereDetectionNoLongerSeesThem) {
   EXPECT_GT(between_surfaces, 0);
 }
 
+// The pairs with the filopodium that `set` holds, by pair.
+std::map<PairKey, Contact> held_with_filopodium(const ContactSet& set) {
+  std::map<PairKey, Contact> held;
+  for (const Contact& c : set.held()) {
+    if (c.with_filopodium()) held[key_of(c)] = c;
+  }
+  return held;
+}
+
+// `c` is the held record `h` carried: the same normal, its points moved with their sides by
+// motion_a and motion_b, its gap measured along the normal.
+void expect_carried(const Contact& c, const Contact& h, const Vec3& motion_a,
+                    const Vec3& motion_b) {
+  EXPECT_LT((c.normal - h.normal).norm(), 1e-15);
+  EXPECT_LT((c.a.point_um - h.a.point_um - motion_a).norm(), 1e-12);
+  EXPECT_LT((c.b.point_um - h.b.point_um - motion_b).norm(), 1e-12);
+  EXPECT_NEAR(c.gap_um, h.gap_um + h.normal.dot(motion_b - motion_a), 1e-12);
+}
+
 // A filopodium always carried (a lightened one): every held pair of it keeps its start's normal
 // and weights, its points moved with its sides and its gap measured along that normal, found
 // again or not and reported once; the pairs of two surfaces are measured again as before.
@@ -138,12 +157,8 @@ TEST_F(HeldPairs, AnAlwaysCarriedFilopodiumKeepsEveryPairsStartLinearisation) {
   set.carry_all_pairs_of(2);
   EXPECT_THROW(set.carry_all_pairs_of(3), std::out_of_range);
   set.hold();
-  std::map<PairKey, Contact> held;
-  int with_filopodium = 0;
-  for (const Contact& c : set.held()) {
-    held[key_of(c)] = c;
-    with_filopodium += c.with_filopodium();
-  }
+  std::map<PairKey, Contact> held = held_with_filopodium(set);
+  const int with_filopodium = static_cast<int>(held.size());
   ASSERT_GT(with_filopodium, 3);
   for (const Vec3& lift : {Vec3(0.01, 0.03, 0.45), Vec3(0.002, 0.001, 0.003)}) {  // away, close
     const Vec3 shift(0.5, 0.02, -0.01);
@@ -157,13 +172,9 @@ TEST_F(HeldPairs, AnAlwaysCarriedFilopodiumKeepsEveryPairsStartLinearisation) {
     int carried = 0;
     for (const Contact& c : contacts) {
       ++count[key_of(c)];
-      if (!c.with_filopodium() || !held.count(key_of(c))) continue;
+      if (!held.count(key_of(c))) continue;
       const Contact& h = held[key_of(c)];
-      const Vec3 motion_a = motion(h.a), motion_b = motion(h.b);
-      EXPECT_LT((c.normal - h.normal).norm(), 1e-15);
-      EXPECT_LT((c.a.point_um - h.a.point_um - motion_a).norm(), 1e-12);
-      EXPECT_LT((c.b.point_um - h.b.point_um - motion_b).norm(), 1e-12);
-      EXPECT_NEAR(c.gap_um, h.gap_um + h.normal.dot(motion_b - motion_a), 1e-12);
+      expect_carried(c, h, motion(h.a), motion(h.b));
       ++carried;
     }
     EXPECT_EQ(carried, with_filopodium);
@@ -178,10 +189,7 @@ TEST_F(HeldPairs, AnAlwaysCarriedFilopodiumKeepsEveryPairsStartLinearisation) {
 TEST_F(HeldPairs, AFilopodiumCarriedThroughABodyIsNotPushedOnThroughIt) {
   ContactSet set(layer(kAlarm));
   set.hold();
-  std::map<PairKey, Contact> held;
-  for (const Contact& c : set.held()) {
-    if (c.with_filopodium()) held[key_of(c)] = c;
-  }
+  std::map<PairKey, Contact> held = held_with_filopodium(set);
   ASSERT_GT(held.size(), 3u);
   const Vec3 down(0, 0, -1.5);
   move(set.layer(), Vec3::Zero(), down);
@@ -206,8 +214,8 @@ TEST_F(HeldPairs, AFilopodiumCarriedThroughABodyIsNotPushedOnThroughIt) {
     const Contact& h = held[key_of(c)];
     EXPECT_GE(c.normal.dot(h.normal), 0);
     if (!turned[key_of(c)]) continue;
-    EXPECT_LT((c.normal - h.normal).norm(), 1e-15);
-    EXPECT_NEAR(c.gap_um, h.gap_um + h.normal.dot(h.b.component == 2 ? down : Vec3(-down)), 1e-12);
+    expect_carried(c, h, h.a.component == 2 ? down : Vec3::Zero(),
+                   h.b.component == 2 ? down : Vec3::Zero());
   }
   for (const auto& [key, n] : count) EXPECT_EQ(n, 1);
 }

@@ -53,6 +53,26 @@ double column_max(const fs::path& steps_csv, const std::string& name) {
   return largest;
 }
 
+nlohmann::json run_report(const fs::path& out) {
+  std::ifstream in(out / "run.json");
+  return nlohmann::json::parse(in);
+}
+
+// Every node of every exported frame finite and within 5 µm of the scene's domain.
+void expect_every_frame_near_the_domain(const Scene& scene, const fs::path& out) {
+  const Vec3 low = scene.info.domain_min_um - Vec3::Constant(5.0);
+  const Vec3 high = scene.info.domain_max_um + Vec3::Constant(5.0);
+  const auto inside = [&](const Mat3X& x) {
+    return x.allFinite() && (x.colwise() - low).minCoeff() >= 0 &&
+           (-(x.colwise() - high)).minCoeff() >= 0;
+  };
+  for (const int f : mesh_frames(out)) {
+    const AuditFrame frame = read_mesh_frame(out, f);
+    for (const AuditBody& b : frame.bodies) EXPECT_TRUE(inside(b.nodes)) << "frame " << f;
+    for (const AuditChain& c : frame.chains) EXPECT_TRUE(inside(c.nodes)) << "frame " << f;
+  }
+}
+
 class HardCase : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(HardCase, RunsToTheEndFiniteBoundedAndWithoutInterpenetration) {
@@ -60,26 +80,14 @@ TEST_P(HardCase, RunsToTheEndFiniteBoundedAndWithoutInterpenetration) {
   const fs::path out = fresh_folder("hard-" + name) / "out";
   const ProcessResult r = run_filosim({"run", hard_scene(name).string(), "-o", out.string()}, 600);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::ifstream report_file(out / "run.json");
-  const nlohmann::json report = nlohmann::json::parse(report_file);
+  const nlohmann::json report = run_report(out);
   EXPECT_TRUE(report["complete"].get<bool>());
   const nlohmann::json& m = report["mechanics"];
 
   // Every node finite and near the domain, in every exported frame.
   const Scene scene = load_scene(hard_scene(name));
-  const Vec3 low = scene.info.domain_min_um - Vec3::Constant(5.0);
-  const Vec3 high = scene.info.domain_max_um + Vec3::Constant(5.0);
-  const auto inside = [&](const Mat3X& x) {
-    return x.allFinite() && (x.colwise() - low).minCoeff() >= 0 &&
-           (-(x.colwise() - high)).minCoeff() >= 0;
-  };
-  const std::vector<int> frames = mesh_frames(out);
-  ASSERT_EQ(static_cast<int>(frames.size()), scene.info.frames);
-  for (const int f : frames) {
-    const AuditFrame frame = read_mesh_frame(out, f);
-    for (const AuditBody& b : frame.bodies) EXPECT_TRUE(inside(b.nodes)) << "frame " << f;
-    for (const AuditChain& c : frame.chains) EXPECT_TRUE(inside(c.nodes)) << "frame " << f;
-  }
+  ASSERT_EQ(static_cast<int>(mesh_frames(out).size()), scene.info.frames);
+  expect_every_frame_near_the_domain(scene, out);
   // Interpenetration, measured from the exported meshes: between cells, and within a cell
   // (a filopodium against its own body beyond the root) where the scene simulates "self"
   // contacts; without them nothing holds the two apart.
@@ -140,8 +148,7 @@ TEST(HardCaseTrapped, StopsNamingBothCellsAndKeepsTheFramesWritten) {
   for (const char* part : {"cell-1", "cell-2", "max_contact_force", "on_infeasible = \"stop\""}) {
     EXPECT_NE(r.err.find(part), std::string::npos) << part << " in " << r.err;
   }
-  std::ifstream report_file(out / "run.json");
-  const nlohmann::json report = nlohmann::json::parse(report_file);
+  const nlohmann::json report = run_report(out);
   EXPECT_FALSE(report["complete"].get<bool>());
   EXPECT_NE(report["error"].get<std::string>().find("cannot all be met"), std::string::npos);
   const long steps = report["mechanics"]["steps"].get<long>();
@@ -149,11 +156,7 @@ TEST(HardCaseTrapped, StopsNamingBothCellsAndKeepsTheFramesWritten) {
   const std::vector<int> frames = mesh_frames(out);
   ASSERT_FALSE(frames.empty());
   EXPECT_EQ(frames.back(), static_cast<int>(steps / 10));  // every finished frame, 10 steps each
-  for (const int f : frames) {
-    for (const AuditChain& c : read_mesh_frame(out, f).chains) {
-      EXPECT_TRUE(c.nodes.allFinite()) << "frame " << f;
-    }
-  }
+  expect_every_frame_near_the_domain(load_scene(hard_scene("trapped_filopodium")), out);
 }
 
 // The same trap with solver.on_infeasible = "continue": the run goes on with its forces capped
@@ -170,23 +173,13 @@ TEST(HardCaseTrapped, ContinuesWithCappedForcesAndCountsTheSteps) {
       run_filosim({"run", write_text(dir, "scene.toml", scene).string(), "-o", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("capped at solver.max_contact_force"), std::string::npos) << r.err;
-  std::ifstream report_file(out / "run.json");
-  const nlohmann::json report = nlohmann::json::parse(report_file);
+  const nlohmann::json report = run_report(out);
   EXPECT_TRUE(report["complete"].get<bool>());
   const nlohmann::json& m = report["mechanics"];
   const long infeasible = m["infeasible_steps"].get<long>();
   EXPECT_GT(infeasible, 0);
   EXPECT_LT(infeasible, m["steps"].get<long>() / 2);  // only once the trap has closed
-  const Scene parsed = load_scene(hard_scene("trapped_filopodium"));
-  const Vec3 low = parsed.info.domain_min_um - Vec3::Constant(5.0);
-  const Vec3 high = parsed.info.domain_max_um + Vec3::Constant(5.0);
-  for (const int f : mesh_frames(out)) {
-    for (const AuditChain& c : read_mesh_frame(out, f).chains) {
-      ASSERT_TRUE(c.nodes.allFinite()) << "frame " << f;
-      EXPECT_GE((c.nodes.colwise() - low).minCoeff(), 0) << "frame " << f;
-      EXPECT_GE((-(c.nodes.colwise() - high)).minCoeff(), 0) << "frame " << f;
-    }
-  }
+  expect_every_frame_near_the_domain(load_scene(hard_scene("trapped_filopodium")), out);
   EXPECT_LT(m["max_attachment_error_um"].get<double>(), 1.0);
   EXPECT_LT(column_max(out / "steps.csv", "total_normal_force_pN"), 1e8);
   EXPECT_LT(column_max(out / "steps.csv", "elastic_energy"), 1e7);
