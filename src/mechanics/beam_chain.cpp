@@ -145,7 +145,9 @@ StepStatus BeamChain::free_motion() {
   factor_.solve_in_place(rhs);
   if (!b.allFinite()) return StepStatus::not_finite;
   velocities_ += b;
-  advance(h, velocities_);
+  step_start_positions_ = positions_;
+  step_start_rotations_ = rotations_;
+  advance_from_step_start();
   return StepStatus::ok;
 }
 
@@ -160,15 +162,25 @@ void BeamChain::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse)
   Eigen::Map<VecX> flat(dv.data(), dof_count());
   factor_.solve_in_place(flat);
   velocities_ += dv;
-  advance(time_step_s_, dv);
+  advance_from_step_start();
 }
 
 MatX BeamChain::compliance(const SparseRowMatrix& rows) const { return factor_.compliance(rows); }
 
-void BeamChain::advance(double h, const Matrix6X& velocity) {
-  positions_ += h * velocity.topRows<3>();
+void BeamChain::advance_from_step_start() {
+  // The correction's velocity is added to the free one and the whole step's rotation taken from
+  // the start (exp(h ω) q_t), not composed onto the free state's: a free motion that turns a
+  // node by radians (a lightened filopodium, its root not held) would otherwise leave the node
+  // turned by exp(h Δω_c) exp(h ω_free) ≠ exp(h (ω_free + Δω_c)), a rotation the linearised
+  // step never made. For positions the two are the same.
+  const double h = time_step_s_;
+  positions_ = step_start_positions_ + h * velocities_.topRows<3>();
   for (Eigen::Index i = 0; i < node_count(); ++i)
-    rotations_[i] = rotate_spatially(rotations_[i], h * velocity.col(i).tail<3>());
+    rotations_[i] = rotate_spatially(step_start_rotations_[i], h * velocities_.col(i).tail<3>());
+}
+
+Vec3 BeamChain::rotation_since_step_start(Eigen::Index i) const {
+  return time_step_s_ * velocities_.col(i).tail<3>();
 }
 
 double BeamChain::kinetic_energy() const {

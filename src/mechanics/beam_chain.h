@@ -65,6 +65,12 @@ class BeamChain final : public Component {
   const Mat3X& positions() const { return positions_; }
   const std::vector<Quat>& rotations() const { return rotations_; }
   const Matrix6X& velocities() const { return velocities_; }  ///< 6×n
+  /// Node i's rotation at the start of the step under way (q_t, before free_motion() moved it)
+  /// and the rotation vector h ω its current velocity takes it by: the node's rotation is
+  /// exp(h ω) q_t, whatever the free motion and the corrections so far (apply_impulse()).
+  /// Valid between free_motion() and the next one.
+  const Quat& step_start_rotation(Eigen::Index i) const { return step_start_rotations_[i]; }
+  Vec3 rotation_since_step_start(Eigen::Index i) const;
   /// Replaces the state (e.g. on resume); rotations are normalised.
   void set_state(const Mat3X& positions, const std::vector<Quat>& rotations,
                  const Matrix6X& velocities);
@@ -109,8 +115,8 @@ class BeamChain final : public Component {
   double assemble(BlockTridiagonal* stiffness, Matrix6X* forces) const;
   /// The 6×6 mass block of node i at its current rotation.
   Mat6 mass_block(Eigen::Index i) const;
-  /// x += h v, q ← exp(h ω) q for a generalised velocity v (6×n).
-  void advance(double h, const Matrix6X& velocity);
+  /// x = x_t + h v, q = exp(h ω) q_t from the step's start with the current velocity v.
+  void advance_from_step_start();
 
   BeamSection section_;
   Material material_;
@@ -124,6 +130,8 @@ class BeamChain final : public Component {
   std::vector<Quat> rotations_;
   Matrix6X velocities_;
   Matrix6X loads_;
+  Mat3X step_start_positions_;          ///< x_t of the step under way (set by free_motion())
+  std::vector<Quat> step_start_rotations_;  ///< q_t of the step under way
 
   double time_step_s_;  // h of every free_motion()
   BlockTridiagonal system_;

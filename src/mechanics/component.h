@@ -66,7 +66,8 @@ class Component {
   virtual MatX compliance(const SparseRowMatrix& rows) const;
 
   /// The constraint correction for a generalised impulse g = Hᵀλ (dof_count() entries):
-  /// Δv = A⁻¹ g, v += Δv, x += h Δv (rotations through the exponential map).
+  /// Δv = A⁻¹ g, v += Δv, x += h Δv; rotations are taken from the step's start by the whole
+  /// step's velocity, q = exp(h ω) q_t (beam_chain.h says why).
   virtual void apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) = 0;
 
   /// ½ vᵀ M v with the (floored) mass matrix [pN·µm].

@@ -83,11 +83,16 @@ void RootAttachment::append_rows(const TetBody& body, const BeamChain& chain, in
   }
   if (!clamped_) return;
   // Orientation rows: ω(beam node 0) − ½ curl v of the neighbourhood, per world axis, with the
-  // violation log(q_beam · (q_body · q_rest)⁻¹). The body's gradients are taken in its rotated
-  // frame (small strain, any rotation).
+  // violation log(q_t · (q_body · q_rest)⁻¹) + h ω_free of the beam node: its rotation at the
+  // step's start, where it met the constraint, carried on linearly by its free velocity, as the
+  // step turns it (BeamChain::advance_from_step_start). Measured at the free rotation instead, a
+  // free motion that turns the node by more than π (a lightened filopodium) would be read
+  // modulo 2π, and the correction would turn it on to a full turn. The body's gradients are
+  // taken in its rotated frame (small strain, any rotation).
   const Quat q_body = body_rotation(x);
   const Vec3 angle_violation =
-      rotation_difference(chain.rotations().front(), (q_body * rest_frame_).normalized());
+      rotation_difference(chain.step_start_rotation(0), (q_body * rest_frame_).normalized()) +
+      chain.rotation_since_step_start(0);
   const Mat3 r_body = q_body.toRotationMatrix();
   // C_node: ω = Σ_node C_node v_node.
   std::vector<std::pair<int, Mat3>> c;

@@ -165,9 +165,14 @@ TEST(BeamChain, ElasticForcesVanishOnCurvedRestShapesAndBalance) {
   EXPECT_LT(net_moment.norm(), 1e-12 * f.norm());
 }
 
+// The correction's velocity joins the free one, and the node turns by the whole step's
+// exp(h ω) from its rotation at the step's start, as the linearised step does; composed onto the
+// free rotation instead (exp(h Δω) exp(h ω_free) q_t), it would differ at second order in the
+// angles, by radians where a free motion turns a node by radians.
 TEST(BeamChain, ImpulseSolvesWithTheStepsFactorisationAndTurnsByTheExponentialMap) {
   BeamChain chain = paper_chain(test::arc_chain(10, kSegment, 1.0));
   chain.set_tip_force(Vec3(5, 10, 0));
+  const std::vector<Quat> start = chain.rotations();
   ASSERT_EQ(chain.free_motion(), StepStatus::ok);
   const Mat3X x = chain.positions();
   const std::vector<Quat> q = chain.rotations();
@@ -186,8 +191,14 @@ TEST(BeamChain, ImpulseSolvesWithTheStepsFactorisationAndTurnsByTheExponentialMa
   EXPECT_TRUE(test::matrices_near(chain.velocities(), v + dv6, 1e-10 * dv.norm()));
   EXPECT_TRUE(test::matrices_near(chain.positions(), x + kStep * dv6.topRows<3>(), 1e-12));
   for (Eigen::Index i = 0; i < chain.node_count(); ++i) {
-    const Quat expected = rotation_exp<double>(Vec3(kStep * dv6.col(i).tail<3>())) * q[i];
+    EXPECT_LT(chain.step_start_rotation(i).angularDistance(start[i]), 1e-15);
+    const Vec3 turn = kStep * (v + dv6).col(i).tail<3>();
+    EXPECT_LT((chain.rotation_since_step_start(i) - turn).norm(), 1e-15);
+    const Quat expected = rotation_exp<double>(turn) * start[i];
     EXPECT_LT(chain.rotations()[i].angularDistance(expected), 1e-14);
+    // Not the free rotation with the correction's turn composed onto it.
+    const Quat composed = rotation_exp<double>(Vec3(kStep * dv6.col(i).tail<3>())) * q[i];
+    EXPECT_GT(chain.rotations()[i].angularDistance(composed), 1e-12);
   }
   // The compliance of rows equals H A⁻¹ Hᵀ through solve().
   const SparseRowMatrix rows = root_rows(chain);
