@@ -40,8 +40,8 @@ const std::vector<Contact>& ContactSet::measure() {
   const auto by_pair = [](const Contact& x, const Contact& y) {
     return x.primitives() < y.primitives();
   };
-  // The held pairs with a filopodium, by pair: those of an always carried one replace their
-  // detection; the others are carried where their normal turned (contact_set.h).
+  // The held pairs with a filopodium, by pair: those of an always carried one are its only
+  // contacts, carried; the others are carried where their normal turned (contact_set.h).
   held_filopodium_.clear();
   for (const Contact& c : held_) {
     if (c.with_filopodium()) held_filopodium_.push_back(c);
@@ -54,7 +54,7 @@ const std::vector<Contact>& ContactSet::measure() {
   contacts_.clear();
   found_.clear();
   for (const Contact& c : layer_->detect()) {
-    if (always_carried(c) && held_record(c)) continue;
+    if (always_carried(c)) continue;
     contacts_.push_back(c);
     found_.push_back(c.primitives());
   }

@@ -23,12 +23,15 @@
 // up the measured geometry where nothing flips, for more sweeps where filopodia slide along
 // each other and an unconverged step where pinned filopodia of physical mass hit a body.
 //
-// A filopodium whose mass floor is lowered (solver.filopodium_min_damping_ratio) moves so much
-// farther in its free motion that its pairs no longer describe where it can go even when their
-// normals keep their side: pinched between two bodies, it was thrown out of the three-cell paper
-// scene at step 1261. All of its held pairs keep their start's linearisation
-// (carry_all_pairs_of), found again or not; the scene then runs through at the whole floor's PGS
-// work and audits (docs/scene-format.md).
+// A filopodium whose mass floor is lowered (solver.filopodium_min_damping_ratio, by default)
+// moves so much farther in its free motion, its root not held, that the free positions say
+// nothing of where it can go: pinched between two bodies, it was thrown out of the three-cell
+// paper scene at step 1261, and a paper filopodium at h = 0.02 s flew micrometres in its free
+// motion into pairs that then carried 1.2·10⁵ pN. So its contacts are the pairs held at the
+// step's start, each in its start's linearisation (carry_all_pairs_of); what detection finds
+// with it at the free positions is dropped. That sees every contact the step can make while
+// its final motion stays within the alarm distance, as at the paper's step (0.2 µm in the
+// first step of a paper tip force from rest).
 //
 // Of the pairs against one obstacle plane one row is kept (internal/coplanar_rows.h), and of
 // the pairs between two surfaces each triangle's nearest (internal/nearest_pairs.h).
@@ -55,15 +58,17 @@ class ContactSet {
   const ProximityLayer& layer() const { return *layer_; }
 
   /// Every held pair with this component (a filopodium) keeps its start's linearisation, its
-  /// normal turned or not, and a detection of the same pair at the free positions is dropped.
+  /// normal turned or not, and every pair detection finds with it at the free positions is
+  /// dropped.
   void carry_all_pairs_of(int component);
 
   /// Holds the pairs within the alarm distance at the layer's current positions (the step's
   /// start) for the next measure().
   void hold();
   /// The step's contacts at the layer's current positions (the free ones): the pairs detected
-  /// there, then the held pairs not among them measured there, a held filopodium pair whose
-  /// normal turned against its start's carried instead, each plane's and each triangle's rows
+  /// there (none with an always carried component), then the held pairs not among them
+  /// measured there, a held filopodium pair whose normal turned against its start's carried
+  /// instead, the always carried ones' held pairs carried, each plane's and each triangle's rows
   /// reduced. Valid until the next call.
   const std::vector<Contact>& measure();
 

@@ -182,6 +182,39 @@ TEST_F(HeldPairs, AnAlwaysCarriedFilopodiumKeepsEveryPairsStartLinearisation) {
   }
 }
 
+// What detection finds with an always carried filopodium at the free positions is not a
+// contact: its free motion, its root not held, says nothing of where it can go. Slid 0.8 µm
+// along its axis and lowered onto the tops, it meets triangles it was not near at the start;
+// only its held pairs are its contacts, each once. Without carrying, those new pairs are rows.
+TEST_F(HeldPairs, AnAlwaysCarriedFilopodiumHasNoPairsButItsHeldOnes) {
+  const Vec3 shift(0.02, 0.0, 0.0), slide(0.8, 0.0, -0.05);
+  const auto chain_pairs = [](const std::vector<Contact>& contacts) {
+    std::map<PairKey, int> count;
+    for (const Contact& c : contacts) {
+      if (c.with_filopodium()) ++count[key_of(c)];
+    }
+    return count;
+  };
+  ContactSet plain(layer(kAlarm));
+  plain.hold();
+  const std::map<PairKey, Contact> held = held_with_filopodium(plain);
+  move(plain.layer(), shift, slide);
+  int fresh = 0;
+  for (const auto& [key, n] : chain_pairs(plain.measure())) fresh += held.count(key) ? 0 : 1;
+  EXPECT_GT(fresh, 3);  // the slide brings new pairs into range
+
+  ContactSet carried(layer(kAlarm));
+  carried.carry_all_pairs_of(2);
+  carried.hold();
+  move(carried.layer(), shift, slide);
+  const std::map<PairKey, int> count = chain_pairs(carried.measure());
+  EXPECT_EQ(count.size(), held.size());
+  for (const auto& [key, n] : count) {
+    EXPECT_EQ(held.count(key), 1u);
+    EXPECT_EQ(n, 1);
+  }
+}
+
 // The filopodium lies across the two bodies' tops; its free motion carries it 1.5 µm down,
 // through both. Measured afresh there, some of its pairs push it on down, out through the
 // bottom; those keep their start's linearisation and push it back up the way it came, by
