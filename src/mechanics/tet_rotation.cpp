@@ -13,11 +13,16 @@ namespace {
 bool newton_polar_rotation(const Mat3& f, Mat3& rotation) {
   Mat3 x = f;
   for (int k = 0; k < 30; ++k) {
-    const double det = x.determinant();
-    const Mat3 inverse_transpose = x.inverse().transpose();
+    // X⁻ᵀ = [x1 × x2, x2 × x0, x0 × x1] / det X for X = [x0, x1, x2]: the cofactors give the
+    // determinant too, one division per step.
+    Mat3 cofactors;
+    cofactors.col(0) = x.col(1).cross(x.col(2));
+    cofactors.col(1) = x.col(2).cross(x.col(0));
+    cofactors.col(2) = x.col(0).cross(x.col(1));
+    const double det = x.col(0).dot(cofactors.col(0));
     // The scaling speeds up the first steps of a large stretch; near a rotation it is 1.
     const double gamma = std::abs(det - 1.0) > 1e-3 ? std::cbrt(1.0 / std::abs(det)) : 1.0;
-    const Mat3 next = 0.5 * (gamma * x + inverse_transpose / gamma);
+    const Mat3 next = (0.5 * gamma) * x + (0.5 / (gamma * det)) * cofactors;
     const double change = (next - x).cwiseAbs().maxCoeff();
     x = next;
     // The error after a step is about the square of the step before it times a constant that
