@@ -102,8 +102,9 @@ struct SolverSettings {
   /// The floor of a body is lowered until its slowest mode reaches this damping ratio; 0: kept
   /// whole. >= 0
   double min_damping_ratio = 2.0;
-  /// The same for filopodia; 0 (the default): kept whole (docs/scene-format.md says why). >= 0
-  double filopodium_min_damping_ratio = 0.0;
+  /// The same for each filopodium with a clamped root (a pinned one keeps its floor whole,
+  /// docs/scene-format.md says why); 0: kept whole. >= 0
+  double filopodium_min_damping_ratio = 2.0;
   /// A node moving farther in one step stops the run as diverged [µm]; > 0
   double max_step_motion_um = 2.0;
   /// The largest force one constraint row may carry [pN]; a step that would need more cannot

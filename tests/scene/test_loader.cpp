@@ -80,7 +80,7 @@ TEST(SceneLoader, FillsDefaultsAndAcceptsEveryVectorNotation) {
   EXPECT_DOUBLE_EQ(s.solver.min_mass_ratio, 0.01);
   EXPECT_DOUBLE_EQ(s.solver.min_damping_ratio, 2.0);
   EXPECT_DOUBLE_EQ(s.solver.free_motion_tolerance, 1e-5);
-  EXPECT_DOUBLE_EQ(s.solver.filopodium_min_damping_ratio, 0.0);
+  EXPECT_DOUBLE_EQ(s.solver.filopodium_min_damping_ratio, 2.0);
   EXPECT_DOUBLE_EQ(s.medium.viscosity_pa_s, 1e-3);  // water, Pa·s
   EXPECT_DOUBLE_EQ(s.texture.particles_per_um3, 1000.0);
   EXPECT_EQ(s.microscope.camera.bit_depth, 16);

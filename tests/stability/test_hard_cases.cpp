@@ -122,7 +122,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HardCase,
                          ::testing::Values("squashed_cells", "stiff_filopodium", "large_time_step",
                                            "crowded_ring", "parallel_filopodia", "short_segments",
                                            "stubby_filopodium", "sliver_mesh",
-                                           "pinned_self_contact", "pinned_off_centre"),
+                                           "pinned_self_contact", "pinned_off_centre",
+                                           "swinging_filopodium"),
                          [](const auto& info) { return std::string(info.param); });
 
 TEST(HardCaseInput, ACoreThatTakesEveryNodeIsAClearError) {
@@ -162,12 +163,16 @@ TEST(HardCaseTrapped, StopsNamingBothCellsAndKeepsTheFramesWritten) {
 // The same trap with solver.on_infeasible = "continue": the run goes on with its forces capped
 // at solver.max_contact_force, so the filopodium is crushed into the surfaces rather than
 // thrown out of the domain (before the cap: 1e9 pN in one step, then a node 21 µm away), and
-// every such step is counted.
+// every such step is counted. When the core stops and the trap opens, the crushed filopodium
+// springs back by up to 2.1 µm in one step, just beyond the default motion guard (2 µm), which
+// is widened here: this case is about the capped steps, and every frame is still checked
+// against the domain.
 TEST(HardCaseTrapped, ContinuesWithCappedForcesAndCountsTheSteps) {
   const fs::path dir = fresh_folder("hard-trapped-continue");
   std::string scene = file_contents(hard_scene("trapped_filopodium"));
   const std::string stop = "\non_infeasible = \"stop\"";  // the key, not the comment
-  scene.replace(scene.find(stop), stop.size(), "\non_infeasible = \"continue\"");
+  scene.replace(scene.find(stop), stop.size(),
+                "\non_infeasible = \"continue\"\nmax_step_motion = \"5 um\"");
   const fs::path out = dir / "out";
   const ProcessResult r =
       run_filosim({"run", write_text(dir, "scene.toml", scene).string(), "-o", out.string()});
@@ -185,6 +190,33 @@ TEST(HardCaseTrapped, ContinuesWithCappedForcesAndCountsTheSteps) {
   EXPECT_LT(column_max(out / "steps.csv", "elastic_energy"), 1e7);
   std::printf("trapped, continued: %ld of %ld steps infeasible, attachment error %.3f um\n",
               infeasible, m["steps"].get<long>(), m["max_attachment_error_um"].get<double>());
+}
+
+// The trap with its filopodium lightened, as filopodia are by default: with so little inertia,
+// once the surfaces close it is squeezed out sideways, by micrometres in one step (4.7 µm at
+// step 150), farther than contacts linearised over one step can follow. The motion guard stops
+// the run there with exit code 1, naming the filopodium and the bound, and keeps every frame
+// written.
+TEST(HardCaseTrapped, ALightenedFilopodiumSqueezedOutStopsAtTheMotionGuard) {
+  const fs::path dir = fresh_folder("hard-trapped-light");
+  std::string scene = file_contents(hard_scene("trapped_filopodium"));
+  const std::string whole = "\nfilopodium_min_damping_ratio = 0";
+  scene.replace(scene.find(whole), whole.size(), "\nfilopodium_min_damping_ratio = 2");
+  const fs::path out = dir / "out";
+  const ProcessResult r =
+      run_filosim({"run", write_text(dir, "scene.toml", scene).string(), "-o", out.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  for (const char* part : {"cell1.fil1", "solver.max_step_motion"}) {
+    EXPECT_NE(r.err.find(part), std::string::npos) << part << " in " << r.err;
+  }
+  const nlohmann::json report = run_report(out);
+  EXPECT_FALSE(report["complete"].get<bool>());
+  const long steps = report["mechanics"]["steps"].get<long>();
+  EXPECT_GT(steps, 100);  // only once the trap has closed
+  const std::vector<int> frames = mesh_frames(out);
+  ASSERT_FALSE(frames.empty());
+  EXPECT_EQ(frames.back(), static_cast<int>(steps / 10));
+  expect_every_frame_near_the_domain(load_scene(hard_scene("trapped_filopodium")), out);
 }
 
 // The same for a mesh body, whose extent the loader does not know: the error comes once the

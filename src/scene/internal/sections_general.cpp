@@ -108,7 +108,7 @@ void read_solver(TableReader& root, Scene& scene) {
   s.min_damping_ratio = positive_quantity(t, "min_damping_ratio", Dimension::dimensionless, 2.0,
                                           /*allow_zero=*/true);
   s.filopodium_min_damping_ratio =
-      positive_quantity(t, "filopodium_min_damping_ratio", Dimension::dimensionless, 0.0,
+      positive_quantity(t, "filopodium_min_damping_ratio", Dimension::dimensionless, 2.0,
                         /*allow_zero=*/true);
   if (auto policy = t.choice("on_infeasible", {"continue", "stop"})) {
     s.on_infeasible = *policy == "stop" ? InfeasiblePolicy::stop : InfeasiblePolicy::continue_run;
