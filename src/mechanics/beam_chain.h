@@ -130,7 +130,7 @@ class BeamChain final : public Component {
   std::vector<Quat> rotations_;
   Matrix6X velocities_;
   Matrix6X loads_;
-  Mat3X step_start_positions_;          ///< x_t of the step under way (set by free_motion())
+  Mat3X step_start_positions_;              ///< x_t of the step under way (set by free_motion())
   std::vector<Quat> step_start_rotations_;  ///< q_t of the step under way
 
   double time_step_s_;  // h of every free_motion()

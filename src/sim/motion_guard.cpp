@@ -46,4 +46,8 @@ void MotionGuard::check(const MechanicalModel& model, long step, double bound_um
   throw NumericalError(msg.str());
 }
 
+double MotionGuard::farthest_motion_um(const MechanicalModel& model, int id) const {
+  return (model.positions(id) - start_[static_cast<std::size_t>(id)]).colwise().norm().maxCoeff();
+}
+
 }  // namespace filosim

@@ -21,6 +21,8 @@ class MotionGuard {
   /// quantity when a node is not finite or moved farther than bound_um since remember().
   void check(const MechanicalModel& model, long step, double bound_um,
              const std::function<std::string(int)>& name_of) const;
+  /// How far the farthest node of component `id` moved since remember() [µm].
+  double farthest_motion_um(const MechanicalModel& model, int id) const;
 
  private:
   std::vector<Mat3X> start_;  // per component id: bodies, then chains

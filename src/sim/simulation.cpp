@@ -1,6 +1,7 @@
 #include "sim/simulation.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <optional>
 
@@ -48,7 +49,7 @@ struct Simulation::Impl {
   // only read before the next step.
   template <class Archive>
   void persist_run_state(Archive& archive) {
-    archive(step)(totals)(memory)(warned_infeasible)(warned_unconverged);
+    archive(step)(totals)(memory)(warned_infeasible)(warned_unconverged)(warned_fast);
     for (int c = 0; c < model.body_count(); ++c) archive(model.body(c));
     for (int f = 0; f < model.chain_count(); ++f) archive(model.chain(f));
   }
@@ -73,7 +74,11 @@ struct Simulation::Impl {
   static inline const std::vector<Contact> no_contacts;
   std::vector<ConstraintRow> rows;
   VecX impulse, violation_after;
-  bool warned_infeasible = false, warned_unconverged = false;
+  // Chains whose contacts are only the pairs held at the step's start (lightened filopodia).
+  std::vector<int> carried_chains;
+  bool warned_infeasible = false, warned_unconverged = false, warned_fast = false;
+
+  void count_fast_filopodia();
 };
 
 Simulation::Impl::Impl(const Scene& s, const Geometry& g)
@@ -83,7 +88,9 @@ Simulation::Impl::Impl(const Scene& s, const Geometry& g)
     // A lightened filopodium moves too far in its free motion for its pairs to be measured
     // again there (collision/contact_set.h).
     for (int f = 0; f < model.chain_count(); ++f) {
-      if (model.chain(f).floor_scale() < 1.0) contact_set->carry_all_pairs_of(index.filopodium(f));
+      if (model.chain(f).floor_scale() >= 1.0) continue;
+      contact_set->carry_all_pairs_of(index.filopodium(f));
+      carried_chains.push_back(f);
     }
   }
   for (std::size_t c = 0; c < g.cells.size(); ++c) {
@@ -301,6 +308,28 @@ void Simulation::Impl::hold_beside_free_motion() {
   record.ms_detection = hold_ms;
 }
 
+// A lightened filopodium's contacts are the pairs held at the step's start, within the alarm
+// distance there (collision/contact_set.h): a step that moves it farther than that, less the
+// gap kept, may have made a contact that only the next step sees. Counted, and said once.
+void Simulation::Impl::count_fast_filopodia() {
+  const double reach_um = scene.solver.alarm_distance_um - scene.solver.contact_distance_um;
+  for (const int f : carried_chains) {
+    const int id = model.body_count() + f;
+    const double moved_um = guard.farthest_motion_um(model, id);
+    if (moved_um <= reach_um) continue;
+    ++record.fast_filopodia;
+    if (warned_fast) continue;
+    char moved[32];
+    std::snprintf(moved, sizeof moved, "%.3g um", moved_um);
+    log_warning("step " + std::to_string(step) + ": " + index.name(index.filopodium(f)) +
+                ", lightened (solver.filopodium_min_damping_ratio), moved " + moved +
+                " in one step, more than solver.alarm_distance less contact_distance: a "
+                "contact it made within the step may be seen only by the next; later such "
+                "steps are only counted (run.json fast_filopodium_steps)");
+    warned_fast = true;
+  }
+}
+
 // The step's contacts at the free positions (collision/contact_set.h).
 void Simulation::Impl::measure_contacts() {
   if (!contact_set) return;
@@ -329,6 +358,7 @@ const StepRecord& Simulation::step() {
   s.record.ms_response = 1e3 * clock.seconds();
   s.guard.check(s.model, s.step, s.scene.solver.max_step_motion_um,
                 [&s](int id) { return s.index.name(id); });
+  s.count_fast_filopodia();
   s.finish_record();
   s.totals.add(s.record, s.scene.solver.max_iterations, s.model.body_count());
   return s.record;

@@ -21,6 +21,7 @@ void MechanicsTotals::add(const StepRecord& r, int max_iterations, int bodies) {
       !r.pgs_converged && !r.infeasible && r.pgs_iterations >= max_iterations;
   infeasible_steps += r.infeasible;
   epa_contacts += r.epa_contacts;
+  fast_filopodium_steps += r.fast_filopodia > 0;
 }
 
 }  // namespace filosim

@@ -46,6 +46,10 @@ struct StepRecord {
   /// mode; in the warped mode those whose iterations did not converge).
   int body_cg_iterations = 0;
   int body_factorizations = 0;
+  /// Lightened filopodia (their contacts the pairs held at the step's start,
+  /// collision/contact_set.h) that moved farther in the step than alarm_distance −
+  /// contact_distance, so that a contact they made within it may be seen only by the next step.
+  int fast_filopodia = 0;
 
   /// A record of step t with its step, frame and time set.
   static StepRecord at(const StepTime& t) {
@@ -70,6 +74,7 @@ struct MechanicsTotals {
   long body_steps = 0;  ///< bodies × steps
   double body_cg_iterations_sum = 0.0;
   long body_factorizations = 0;
+  long fast_filopodium_steps = 0;  ///< steps with fast_filopodia > 0
   /// Seconds of the run.json stages mechanics.dynamics, mechanics.detection, mechanics.response.
   double seconds_dynamics = 0.0;
   double seconds_detection = 0.0;

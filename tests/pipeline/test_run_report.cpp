@@ -89,7 +89,7 @@ TEST(RunReport, HoldsEveryKeyOfTheContractWithItsType) {
   const Json& m = r["mechanics"];
   expect_keys(m,
               {"steps", "contacts_total", "pgs_iterations_max", "steps_at_max_iterations",
-               "infeasible_steps", "epa_contacts"},
+               "fast_filopodium_steps", "infeasible_steps", "epa_contacts"},
               &Json::is_number_integer, "mechanics");
   expect_keys(m, {"max_penetration_um", "max_attachment_error_um", "pgs_iterations_mean"},
               &Json::is_number, "mechanics");

@@ -219,6 +219,26 @@ TEST(HardCaseTrapped, ALightenedFilopodiumSqueezedOutStopsAtTheMotionGuard) {
   expect_every_frame_near_the_domain(load_scene(hard_scene("trapped_filopodium")), out);
 }
 
+// A lightened filopodium's contacts are the pairs held at the step's start; the steps that move
+// it farther than the alarm distance (less the gap kept), where a contact could be missed until
+// the next step, are said once and counted. The swinging filopodium's first steps do (0.72 µm
+// in the first), its settling ones do not.
+TEST(HardCaseSwinging, SaysAndCountsTheStepsThatMoveALightenedFilopodiumBeyondItsContacts) {
+  const fs::path out = fresh_folder("hard-swinging-fast") / "out";
+  const ProcessResult r =
+      run_filosim({"run", hard_scene("swinging_filopodium").string(), "-o", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* part :
+       {"step 1: cell1.fil1", "solver.alarm_distance", "fast_filopodium_steps"}) {
+    EXPECT_NE(r.err.find(part), std::string::npos) << part << " in " << r.err;
+  }
+  const nlohmann::json report = run_report(out);
+  const nlohmann::json& m = report["mechanics"];
+  const long fast = m["fast_filopodium_steps"].get<long>();
+  EXPECT_GE(fast, 1);
+  EXPECT_LT(fast, m["steps"].get<long>() / 10);
+}
+
 // The same for a mesh body, whose extent the loader does not know: the error comes once the
 // body is built, still before anything is written.
 TEST(HardCaseInput, AMeshBodysCoreThatTakesEveryNodeIsAClearError) {

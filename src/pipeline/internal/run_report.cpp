@@ -79,6 +79,7 @@ nlohmann::json mechanics_report(const MechanicsTotals& t) {
           {"pgs_iterations_mean", t.pgs_iterations_mean()},
           {"pgs_iterations_max", t.pgs_iterations_max},
           {"steps_at_max_iterations", t.steps_at_max_iterations},
+          {"fast_filopodium_steps", t.fast_filopodium_steps},
           {"infeasible_steps", t.infeasible_steps},
           {"epa_contacts", t.epa_contacts},
           {"body_cg_iterations_mean", t.body_cg_iterations_mean()},
