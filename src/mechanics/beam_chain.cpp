@@ -50,6 +50,7 @@ BeamChain::BeamChain(const Mat3X& rest_positions, const std::vector<Quat>& rest_
   assert(settings.time_step_s > 0 && settings.min_mass_ratio >= 0 &&
          settings.min_damping_ratio >= 0);
   for (Quat& q : rotations_) q.normalize();
+  mark_step_start();
   for (Eigen::Index e = 0; e + 1 < n; ++e)
     elements_.push_back(make_beam_element_rest(section_, element_state(e)));
   ChainDynamics rest;
@@ -145,8 +146,7 @@ StepStatus BeamChain::free_motion() {
   factor_.solve_in_place(rhs);
   if (!b.allFinite()) return StepStatus::not_finite;
   velocities_ += b;
-  step_start_positions_ = positions_;
-  step_start_rotations_ = rotations_;
+  mark_step_start();
   advance_from_step_start();
   return StepStatus::ok;
 }
@@ -166,6 +166,11 @@ void BeamChain::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse)
 }
 
 MatX BeamChain::compliance(const SparseRowMatrix& rows) const { return factor_.compliance(rows); }
+
+void BeamChain::mark_step_start() {
+  step_start_positions_ = positions_;
+  step_start_rotations_ = rotations_;
+}
 
 void BeamChain::advance_from_step_start() {
   // The correction's velocity is added to the free one and the whole step's rotation taken from
@@ -206,6 +211,7 @@ void BeamChain::set_state(const Mat3X& positions, const std::vector<Quat>& rotat
   rotations_ = rotations;
   for (Quat& q : rotations_) q.normalize();
   velocities_ = velocities;
+  mark_step_start();
 }
 
 void BeamChain::set_tip_force(const Vec3& force_pn) {

@@ -65,10 +65,11 @@ class BeamChain final : public Component {
   const Mat3X& positions() const { return positions_; }
   const std::vector<Quat>& rotations() const { return rotations_; }
   const Matrix6X& velocities() const { return velocities_; }  ///< 6×n
-  /// Node i's rotation at the start of the step under way (q_t, before free_motion() moved it)
-  /// and the rotation vector h ω its current velocity takes it by: the node's rotation is
-  /// exp(h ω) q_t, whatever the free motion and the corrections so far (apply_impulse()).
-  /// Valid between free_motion() and the next one.
+  /// Node i's rotation at the start of the step under way or last made (q_t, before
+  /// free_motion() moved it), and the rotation vector h ω its current velocity turns it by from
+  /// there: within a step the node's rotation is exp(h ω) q_t, after the free motion and after
+  /// every correction (apply_impulse()). Before the first step and after set_state(), q_t is
+  /// the current rotation.
   const Quat& step_start_rotation(Eigen::Index i) const { return step_start_rotations_[i]; }
   Vec3 rotation_since_step_start(Eigen::Index i) const;
   /// Replaces the state (e.g. on resume); rotations are normalised.
@@ -115,6 +116,8 @@ class BeamChain final : public Component {
   double assemble(BlockTridiagonal* stiffness, Matrix6X* forces) const;
   /// The 6×6 mass block of node i at its current rotation.
   Mat6 mass_block(Eigen::Index i) const;
+  /// The current state becomes the step's start (x_t, q_t).
+  void mark_step_start();
   /// x = x_t + h v, q = exp(h ω) q_t from the step's start with the current velocity v.
   void advance_from_step_start();
 

@@ -314,14 +314,14 @@ void Simulation::Impl::hold_beside_free_motion() {
 void Simulation::Impl::count_fast_filopodia() {
   const double reach_um = scene.solver.alarm_distance_um - scene.solver.contact_distance_um;
   for (const int f : carried_chains) {
-    const int id = model.body_count() + f;
+    const int id = index.filopodium(f);
     const double moved_um = guard.farthest_motion_um(model, id);
     if (moved_um <= reach_um) continue;
     ++record.fast_filopodia;
     if (warned_fast) continue;
     char moved[32];
     std::snprintf(moved, sizeof moved, "%.3g um", moved_um);
-    log_warning("step " + std::to_string(step) + ": " + index.name(index.filopodium(f)) +
+    log_warning("step " + std::to_string(step) + ": " + index.name(id) +
                 ", lightened (solver.filopodium_min_damping_ratio), moved " + moved +
                 " in one step, more than solver.alarm_distance less contact_distance: a "
                 "contact it made within the step may be seen only by the next; later such "
