@@ -164,9 +164,10 @@ TEST(HardCaseTrapped, StopsNamingBothCellsAndKeepsTheFramesWritten) {
 // at solver.max_contact_force, so the filopodium is crushed into the surfaces rather than
 // thrown out of the domain (before the cap: 1e9 pN in one step, then a node 21 µm away), and
 // every such step is counted. When the core stops and the trap opens, the crushed filopodium
-// springs back by up to 2.1 µm in one step, just beyond the default motion guard (2 µm), which
-// is widened here: this case is about the capped steps, and every frame is still checked
-// against the domain.
+// springs back by 2.1–2.7 µm in one step, how much depending on rounding (builds that differ
+// in the last bits gave 2.14, 2.52–2.69 and 2.56 µm), just beyond the default motion guard
+// (2 µm), which is widened here: this case is about the capped steps, and every frame is still
+// checked against the domain.
 TEST(HardCaseTrapped, ContinuesWithCappedForcesAndCountsTheSteps) {
   const fs::path dir = fresh_folder("hard-trapped-continue");
   std::string scene = file_contents(hard_scene("trapped_filopodium"));
@@ -193,8 +194,9 @@ TEST(HardCaseTrapped, ContinuesWithCappedForcesAndCountsTheSteps) {
 }
 
 // The trap with its filopodium lightened, as filopodia are by default: with so little inertia,
-// once the surfaces close it is squeezed out sideways, by micrometres in one step (4.7 µm at
-// step 150), farther than contacts linearised over one step can follow. The motion guard stops
+// once the surfaces close it is squeezed out sideways, by micrometres in one step (4.7 and
+// 14.1 µm at steps 150 and 152 in builds that differ in the last bits), farther than contacts
+// linearised over one step can follow. The motion guard stops
 // the run there with exit code 1, naming the filopodium and the bound, and keeps every frame
 // written.
 TEST(HardCaseTrapped, ALightenedFilopodiumSqueezedOutStopsAtTheMotionGuard) {
