@@ -53,8 +53,8 @@ const std::vector<Contact>& ContactSet::measure() {
   };
   contacts_.clear();
   found_.clear();
-  for (const Contact& c : layer_->detect()) {
-    if (always_carried(c)) continue;
+  // The always carried components' pairs are left out of the detection.
+  for (const Contact& c : layer_->detect(carried_components_)) {
     contacts_.push_back(c);
     found_.push_back(c.primitives());
   }

@@ -28,8 +28,8 @@
 // nothing of where it can go: pinched between two bodies, it was thrown out of the three-cell
 // paper scene at step 1261, and a paper filopodium at h = 0.02 s flew micrometres in its free
 // motion into pairs that then carried 1.2·10⁵ pN. So its contacts are the pairs held at the
-// step's start, each in its start's linearisation (carry_all_pairs_of); what detection finds
-// with it at the free positions is dropped. That sees every contact the step can make while
+// step's start, each in its start's linearisation (carry_all_pairs_of); the detection at the
+// free positions leaves it out. That sees every contact the step can make while
 // its final motion stays within the alarm distance, as at the paper's step (0.2 µm in the
 // first step of a paper tip force from rest).
 //
@@ -58,8 +58,7 @@ class ContactSet {
   const ProximityLayer& layer() const { return *layer_; }
 
   /// Every held pair with this component (a filopodium) keeps its start's linearisation, its
-  /// normal turned or not, and every pair detection finds with it at the free positions is
-  /// dropped.
+  /// normal turned or not, and its pairs are left out of the detection at the free positions.
   void carry_all_pairs_of(int component);
 
   /// Holds the pairs within the alarm distance at the layer's current positions (the step's

@@ -200,7 +200,7 @@ void ProximityLayer::set_positions(int component, const Eigen::Ref<const Mat3X>&
   c.dirty = true;
 }
 
-const std::vector<Contact>& ProximityLayer::detect() {
+const std::vector<Contact>& ProximityLayer::detect(std::span<const char> without) {
   Impl& m = *impl_;
   DetectionFigures f;
   const auto gjk_counts = [&m] {
@@ -217,6 +217,15 @@ const std::vector<Contact>& ProximityLayer::detect() {
   f.refit_s = clock.seconds();
   clock.restart();
   find_candidates(m.components, m.settings.classes, m.half_alarm(), m.traversal, m.candidates);
+  if (!without.empty()) {
+    const auto left_out = [without](int component) {
+      return static_cast<std::size_t>(component) < without.size() &&
+             without[static_cast<std::size_t>(component)] != 0;
+    };
+    std::erase_if(m.candidates, [&](const PrimitivePair& p) {
+      return left_out(p.component_a) || left_out(p.component_b);
+    });
+  }
   f.broadphase_s = clock.seconds();
   clock.restart();
   // The pairs in parallel, kept in candidate order: the same contacts for any thread count.

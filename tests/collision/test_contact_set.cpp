@@ -182,6 +182,27 @@ TEST_F(HeldPairs, AnAlwaysCarriedFilopodiumKeepsEveryPairsStartLinearisation) {
   }
 }
 
+// Detection told to leave a component out gives the others' contacts as before, in the same
+// order, and none of its own (what the contact set asks for its always carried filopodia).
+TEST_F(HeldPairs, DetectionLeavesOutTheComponentsItIsToldTo) {
+  auto l = layer(kAlarm);
+  const std::vector<Contact> all = l->detect();
+  std::vector<Contact> others;
+  for (const Contact& c : all) {
+    if (c.a.component != 2 && c.b.component != 2) others.push_back(c);
+  }
+  ASSERT_GT(all.size(), others.size());
+  ASSERT_FALSE(others.empty());
+  const std::vector<char> without = {0, 0, 1};
+  const std::vector<Contact>& left = l->detect(without);
+  ASSERT_EQ(left.size(), others.size());
+  for (std::size_t i = 0; i < left.size(); ++i) {
+    EXPECT_EQ(left[i].primitives(), others[i].primitives());
+    EXPECT_EQ(left[i].gap_um, others[i].gap_um);
+  }
+  EXPECT_EQ(l->detect(std::vector<char>{0}).size(), all.size());  // ids past its end: kept
+}
+
 // What detection finds with an always carried filopodium at the free positions is not a
 // contact: its free motion, its root not held, says nothing of where it can go. Slid 0.8 µm
 // along its axis and lowered onto the tops, it meets triangles it was not near at the start;
