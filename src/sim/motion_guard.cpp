@@ -1,5 +1,6 @@
 #include "sim/motion_guard.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -14,12 +15,13 @@ void MotionGuard::remember(const MechanicalModel& model) {
 }
 
 void MotionGuard::check(const MechanicalModel& model, long step, double bound_um,
-                        const std::function<std::string(int)>& name_of) const {
+                        const std::function<std::string(int)>& name_of) {
   // The node that moved farthest is named: a diverging filopodium drags its body along, and
   // the one to blame is the one that moved most.
   double farthest = 0.0;
   int farthest_id = -1;
   Eigen::Index farthest_node = -1;
+  farthest_.assign(start_.size(), 0.0);
   for (int id = 0; id < static_cast<int>(start_.size()); ++id) {
     const Mat3X& now = model.positions(id);
     const Mat3X& before = start_[static_cast<std::size_t>(id)];
@@ -29,6 +31,8 @@ void MotionGuard::check(const MechanicalModel& model, long step, double bound_um
                              " of " + name_of(id) + " has a position that is not finite");
       }
       const double moved = (now.col(i) - before.col(i)).norm();
+      double& own = farthest_[static_cast<std::size_t>(id)];
+      own = std::max(own, moved);
       if (moved > farthest) {
         farthest = moved;
         farthest_id = id;
@@ -44,10 +48,6 @@ void MotionGuard::check(const MechanicalModel& model, long step, double bound_um
       << " um: the mechanics diverged (forces out of bounds, or constraints that cannot all be "
          "met)";
   throw NumericalError(msg.str());
-}
-
-double MotionGuard::farthest_motion_um(const MechanicalModel& model, int id) const {
-  return (model.positions(id) - start_[static_cast<std::size_t>(id)]).colwise().norm().maxCoeff();
 }
 
 }  // namespace filosim

@@ -20,12 +20,14 @@ class MotionGuard {
   /// Throws NumericalError naming the step, the component (`name_of` its id), the node and the
   /// quantity when a node is not finite or moved farther than bound_um since remember().
   void check(const MechanicalModel& model, long step, double bound_um,
-             const std::function<std::string(int)>& name_of) const;
-  /// How far the farthest node of component `id` moved since remember() [µm].
-  double farthest_motion_um(const MechanicalModel& model, int id) const;
+             const std::function<std::string(int)>& name_of);
+  /// How far the farthest node of component `id` had moved since remember() at the last check()
+  /// [µm].
+  double farthest_motion_um(int id) const { return farthest_[static_cast<std::size_t>(id)]; }
 
  private:
-  std::vector<Mat3X> start_;  // per component id: bodies, then chains
+  std::vector<Mat3X> start_;      // per component id: bodies, then chains
+  std::vector<double> farthest_;  // per component id, at the last check()
 };
 
 }  // namespace filosim

@@ -315,7 +315,7 @@ void Simulation::Impl::count_fast_filopodia() {
   const double reach_um = scene.solver.alarm_distance_um - scene.solver.contact_distance_um;
   for (const int f : carried_chains) {
     const int id = index.filopodium(f);
-    const double moved_um = guard.farthest_motion_um(model, id);
+    const double moved_um = guard.farthest_motion_um(id);
     if (moved_um <= reach_um) continue;
     ++record.fast_filopodia;
     if (warned_fast) continue;
