@@ -1,7 +1,9 @@
 #include "mechanics/rest_compliance.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
+#include <span>
 
 #include "common/error.h"
 
@@ -12,6 +14,37 @@ namespace {
 // New nodes are solved in batches of this many (3 right-hand sides each): the dense blocks of
 // one batch stay a few MB however many nodes the first contact step brings.
 constexpr Eigen::Index batch_nodes = 64;
+
+// Rows r, r+1, … of `rows` that have the same nodes as row r, at most `most`: a root's three
+// position rows share their tetrahedron's nodes, its three orientation rows their ~35
+// neighbourhood nodes.
+Eigen::Index same_nodes_from(const NodeGroupedRows& rows, Eigen::Index r, Eigen::Index most) {
+  const auto nodes = [&](Eigen::Index row) {
+    return std::span(rows.node).subspan(
+        static_cast<std::size_t>(rows.begin[row]),
+        static_cast<std::size_t>(rows.begin[row + 1] - rows.begin[row]));
+  };
+  Eigen::Index n = 1;
+  while (n < most && r + n < rows.rows() && std::ranges::equal(nodes(r + n), nodes(r))) ++n;
+  return n;
+}
+
+// t_b += (c₀e₀ + c₁e₁) + c₂e₂ for the B rows of a bundle, entry by entry: one pass over a
+// node's three columns of C serves all B rows. (restrict and the entries copied out: otherwise
+// the compiler must assume that a store to T changes C or e, and the loop stays scalar.)
+template <int B>
+void add_node_columns(const double* __restrict c0, const double* __restrict c1,
+                      const double* __restrict c2, Eigen::Index length,
+                      const std::array<Vec3, 3>& entries, double* __restrict t0,
+                      double* __restrict t1, double* __restrict t2) {
+  const Vec3 e0 = entries[0], e1 = entries[1], e2 = entries[2];
+  for (Eigen::Index i = 0; i < length; ++i) {
+    const double x0 = c0[i], x1 = c1[i], x2 = c2[i];
+    t0[i] += (x0 * e0[0] + x1 * e0[1]) + x2 * e0[2];
+    if constexpr (B > 1) t1[i] += (x0 * e1[0] + x1 * e1[1]) + x2 * e1[2];
+    if constexpr (B > 2) t2[i] += (x0 * e2[0] + x1 * e2[1]) + x2 * e2[2];
+  }
+}
 
 }  // namespace
 
@@ -117,15 +150,38 @@ MatX RestCompliance::quadratic_form(const NodeGroupedRows& rows) {
   }
   add_nodes(fresh_);
 
-  // T = C Hᵀ over the cached DoFs, one product with a node's three columns of C per group,
-  // then W = H T, the lower triangle computed and mirrored so that W is exactly symmetric.
+  // T = C Hᵀ over the cached DoFs, one pass over a node's three columns of C per group, then
+  // W = H T, the lower triangle computed and mirrored so that W is exactly symmetric. Rows with
+  // the same nodes are made together: C (9p² doubles, beyond the core's caches from p ≈ 120)
+  // is then read once per node of a root's three rows instead of three times. Each entry of T
+  // is summed in group order, ((c₀e₀ + c₁e₁) + c₂e₂) per group, whatever the bundle.
   const auto used = 3 * static_cast<Eigen::Index>(node_.size());
   t_.setZero(used, k);
-  for (Eigen::Index r = 0; r < k; ++r) {
-    for (int g = rows.begin[r]; g < rows.begin[r + 1]; ++g) {
-      const Eigen::Index column = 3 * slot_[static_cast<std::size_t>(rows.node[g])];
-      t_.col(r).noalias() += blocks_.middleCols<3>(column).topRows(used) * rows.entry[g];
+  const Eigen::Index stride = blocks_.outerStride();
+  for (Eigen::Index r = 0; r < k;) {
+    const Eigen::Index bundle = same_nodes_from(rows, r, 3);
+    for (int j = 0; j < rows.begin[r + 1] - rows.begin[r]; ++j) {
+      std::array<Vec3, 3> e{};
+      std::array<double*, 3> t{};
+      for (Eigen::Index b = 0; b < bundle; ++b) {
+        e[static_cast<std::size_t>(b)] =
+            rows.entry[static_cast<std::size_t>(rows.begin[r + b] + j)];
+        t[static_cast<std::size_t>(b)] = t_.col(r + b).data();
+      }
+      const int slot =
+          slot_[static_cast<std::size_t>(rows.node[static_cast<std::size_t>(rows.begin[r] + j)])];
+      const double* const c0 = blocks_.data() + 3 * slot * stride;
+      const double* const c1 = c0 + stride;
+      const double* const c2 = c1 + stride;
+      if (bundle == 3) {
+        add_node_columns<3>(c0, c1, c2, used, e, t[0], t[1], t[2]);
+      } else if (bundle == 2) {
+        add_node_columns<2>(c0, c1, c2, used, e, t[0], t[1], t[2]);
+      } else {
+        add_node_columns<1>(c0, c1, c2, used, e, t[0], t[1], t[2]);
+      }
     }
+    r += bundle;
   }
   MatX w(k, k);
   for (Eigen::Index r = 0; r < k; ++r) {

@@ -50,6 +50,32 @@ SparseRowMatrix random_rows(Eigen::Index k, Eigen::Index dofs, int nodes_per_row
   return h;
 }
 
+// k rows over `dofs` columns in runs of `run` consecutive rows on the same `nodes_per_row`
+// random nodes (as a root's three position or orientation rows), each with its own entries.
+SparseRowMatrix rows_in_runs(Eigen::Index k, Eigen::Index dofs, int nodes_per_row, int run,
+                             RandomStream& random) {
+  std::vector<Eigen::Triplet<double>> t;
+  const Eigen::Index nodes = dofs / 3;
+  std::vector<Eigen::Index> chosen;
+  for (Eigen::Index r = 0; r < k; ++r) {
+    if (r % run == 0) {
+      chosen.clear();
+      for (int j = 0; j < nodes_per_row; ++j) {
+        chosen.push_back(std::min<Eigen::Index>(
+            nodes - 1, static_cast<Eigen::Index>(random.uniform(0, static_cast<double>(nodes)))));
+      }
+    }
+    for (const Eigen::Index node : chosen) {
+      for (int d = 0; d < 3; ++d) {
+        t.emplace_back(static_cast<int>(r), static_cast<int>(3 * node + d), random.normal());
+      }
+    }
+  }
+  SparseRowMatrix h(k, dofs);
+  h.setFromTriplets(t.begin(), t.end());
+  return h;
+}
+
 double relative_difference(const MatX& a, const MatX& b) {
   return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
 }
@@ -64,9 +90,12 @@ TEST(RestCompliance, QuadraticFormEqualsDenseAlgebraAsTheCacheGrows) {
   RestCompliance cache;
   cache.factorize(a0);
   // Three calls: the second touches some cached nodes and some new ones, the third only old.
+  // Then rows that share their nodes in runs of 4 and 2 (made up to three at a time).
   const SparseRowMatrix first = random_rows(7, a0.rows(), 3, random);
   const SparseRowMatrix second = random_rows(11, a0.rows(), 20, random);
-  for (const SparseRowMatrix* rows : {&first, &second, &first}) {
+  const SparseRowMatrix fours = rows_in_runs(13, a0.rows(), 9, 4, random);
+  const SparseRowMatrix pairs = rows_in_runs(6, a0.rows(), 4, 2, random);
+  for (const SparseRowMatrix* rows : {&first, &second, &first, &fours, &pairs}) {
     const MatX expected = MatX(*rows) * inverse * MatX(*rows).transpose();
     const MatX w = cache.quadratic_form(*rows);
     EXPECT_LT(relative_difference(w, expected), 1e-10);
@@ -74,7 +103,7 @@ TEST(RestCompliance, QuadraticFormEqualsDenseAlgebraAsTheCacheGrows) {
   }
   const Eigen::Index cached = cache.cached_nodes();
   EXPECT_GT(cached, 0);
-  cache.quadratic_form(first);
+  cache.quadratic_form(fours);
   EXPECT_EQ(cache.cached_nodes(), cached);  // nothing new to cache
 }
 
