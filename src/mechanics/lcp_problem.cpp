@@ -32,22 +32,37 @@ namespace {
 
 // δ = q + Wλ, and (when `terms` is given) Σ_j |W_ij λ_j| per row, in one pass over the columns
 // of W whose λ_j is not zero: a column with λ_j = 0 adds exact zeros, so skipping it changes no
-// bit, and in the subspace steps' trial points most contacts are released.
+// bit, and in the subspace steps' trial points most contacts are released. A row's two sums
+// sit side by side, so that each entry of W updates one pair in one cache line (two arrays
+// were two scattered read-modify-writes per entry; this pass is most of the subspace steps).
 void product_pass(const LcpProblem& problem, const Eigen::Ref<const VecX>& impulse, VecX& violation,
                   VecX* terms) {
   const Eigen::SparseMatrix<double>& w = problem.compliance;
-  violation = VecX::Zero(problem.size());  // Wλ first, then q: the sum as Eigen forms it
-  if (terms != nullptr) *terms = problem.free_violation.cwiseAbs();
+  if (terms == nullptr) {
+    violation = VecX::Zero(problem.size());  // Wλ first, then q: the sum as Eigen forms it
+    for (Eigen::Index j = 0; j < w.outerSize(); ++j) {
+      const double lambda = impulse[j];
+      if (lambda == 0.0) continue;
+      for (Eigen::SparseMatrix<double>::InnerIterator it(w, j); it; ++it) {
+        violation[it.row()] += it.value() * lambda;
+      }
+    }
+    violation = problem.free_violation + violation;
+    return;
+  }
+  Eigen::Matrix2Xd sums(2, problem.size());  // per row: Σ W_ij λ_j, |q_i| + Σ |W_ij λ_j|
+  sums.row(0).setZero();
+  sums.row(1) = problem.free_violation.cwiseAbs().transpose();
   for (Eigen::Index j = 0; j < w.outerSize(); ++j) {
     const double lambda = impulse[j];
     if (lambda == 0.0) continue;
     for (Eigen::SparseMatrix<double>::InnerIterator it(w, j); it; ++it) {
       const double term = it.value() * lambda;
-      violation[it.row()] += term;
-      if (terms != nullptr) (*terms)[it.row()] += std::abs(term);
+      sums.col(it.row()) += Eigen::Vector2d(term, std::abs(term));
     }
   }
-  violation = problem.free_violation + violation;
+  violation = problem.free_violation + sums.row(0).transpose();
+  *terms = sums.row(1).transpose();
 }
 
 // The rounding bound of violation_roundoff_um() from the summed magnitudes: row i of W has as
