@@ -42,9 +42,34 @@ MatX diagonal_block(const Sparse& w, const std::vector<Eigen::Index>& rows) {
   return block;
 }
 
+// factor_unit() for a unit of one row, by the same operations the general case does on a 1 × 1
+// block (whose eigenvalue is its entry and eigenvector 1), without the eigensolver and the
+// dense block: most units are single contact rows, and building them was most of a solve's
+// set-up (0.77 of 2.9 s of projected Gauss-Seidel in the compressed two-cell paper scene).
+void factor_row(GaussSeidelUnit& u, const Sparse& w, double rank_tolerance) {
+  const Eigen::Index i = u.rows[0];
+  double entry = 0;
+  for (Sparse::InnerIterator it(w, i); it; ++it) {
+    if (it.row() == i) entry = it.value();
+  }
+  const double scale = entry > 0 ? 1 / std::sqrt(entry) : 0;
+  const double scaled = (scale * entry) * scale;
+  u.inverse.resize(1, 1);
+  if (scaled > rank_tolerance) {
+    u.inverse(0, 0) = (scale * (1 / scaled)) * scale;
+  } else {
+    u.inverse(0, 0) = 0;
+    u.null_directions.push_back(VecX::Constant(1, scale > 0 ? scale : 1.0));
+  }
+}
+
 // The pseudo-inverse and null space of W_BB in the scaled space (unit diagonal), mapped back:
 // W_BB⁺ = D (D W_BB D)⁺ D. A row without compliance (W_ii ≤ 0) is a null direction by itself.
 void factor_unit(GaussSeidelUnit& u, const Sparse& w, double rank_tolerance) {
+  if (u.rows.size() == 1) {
+    factor_row(u, w, rank_tolerance);
+    return;
+  }
   const MatX block = diagonal_block(w, u.rows);
   const Eigen::Index b = block.rows();
   VecX scale(b);
