@@ -28,6 +28,7 @@ filosim_add_module(mechanics
           compliance.cpp
           constraint_row.cpp
           constraint_warm_start.cpp
+          dense_cholesky.cpp
           lcp_certificate.cpp
           lcp_problem.cpp
           mode_damping.cpp

@@ -5,7 +5,7 @@
 #include <limits>
 #include <vector>
 
-#include <Eigen/Cholesky>
+#include "mechanics/dense_cholesky.h"
 
 namespace filosim {
 namespace {
@@ -141,8 +141,8 @@ bool solve_active_direct(const LcpProblem& problem, const std::vector<Eigen::Ind
   }
   MatX shifted = m;
   shifted.diagonal().array() += kRegularization;
-  const Eigen::LLT<MatX> llt(shifted);
-  if (llt.info() != Eigen::Success) return false;
+  DenseCholesky llt;
+  if (!llt.factorize(std::move(shifted))) return false;
   iterations += factor_cost;
   // Refined until the active rows' violations stop shrinking: at rounding (which also gives λ
   // to its last digits), or where part of −δ_A lies outside the range of W_AA. That is common
