@@ -187,11 +187,12 @@ bool solve_active_direct(const LcpProblem& problem, const std::vector<Eigen::Ind
 // Moves to `candidate` if it does not raise f above f0 (beyond the rounding of f: close to the
 // solution f changes by less than its last bit) and lowers the worst residual below r0. A
 // candidate whose δ cannot be computed to the tolerance (impulses that cancel, as along the
-// null direction of an infeasible problem) proves nothing and is refused.
+// null direction of an infeasible problem) proves nothing and is refused. The rounding of δ,
+// a second pass over W, is asked only of a candidate that passes the rest: most candidates on
+// a projected path do not (6420 of 8221 in the two-cell paper scene compressed to 36 frames).
 bool take_if_better(const LcpProblem& problem, double threshold_um, const VecX& candidate,
                     double f0, double r0, VecX& impulse, VecX& violation) {
-  VecX delta;
-  if (violations_with_roundoff(problem, candidate, delta) > threshold_um) return false;
+  VecX delta = violations(problem, candidate);
   const double f = objective(problem, candidate, delta);
   const double rounding =
       64 * std::numeric_limits<double>::epsilon() *
@@ -199,6 +200,7 @@ bool take_if_better(const LcpProblem& problem, double threshold_um, const VecX& 
   if (!(f <= f0 + rounding) || !(worst_residual(problem, delta, candidate).residual < r0)) {
     return false;
   }
+  if (violation_roundoff_um(problem, candidate) > threshold_um) return false;
   impulse = candidate;
   violation = std::move(delta);
   return true;
