@@ -16,6 +16,7 @@
 // (~4 nnz(L) flops for a body, O(36 n) for a beam chain), the only way the Component interface
 // moves a component (rotations advance through its exponential map).
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <Eigen/SparseCore>
@@ -40,6 +41,9 @@ class Compliance {
   /// W, row_count × row_count, symmetric positive semidefinite, both triangles stored
   /// [row unit per (pN·s)]: δ = δ_free + W λ.
   const SparseMatrix& matrix() const { return w_; }
+  /// Moves W out (make_lcp_problem); matrix() is empty afterwards. The rest (rows_of(),
+  /// jacobian(), apply_correction()) does not use W.
+  SparseMatrix take_matrix() { return std::move(w_); }
 
   /// The components that at least one row touches, ascending.
   const std::vector<int>& touched_components() const { return touched_; }

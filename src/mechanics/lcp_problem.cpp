@@ -4,17 +4,18 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace filosim {
 
 LcpProblem make_lcp_problem(std::span<const ConstraintRow> rows,
-                            const Eigen::SparseMatrix<double>& compliance) {
+                            Eigen::SparseMatrix<double> compliance) {
   const auto m = static_cast<Eigen::Index>(rows.size());
   if (compliance.rows() != m || compliance.cols() != m) {
     throw std::invalid_argument("make_lcp_problem: W is not rows × rows");
   }
   LcpProblem p;
-  p.compliance = compliance;
+  p.compliance = std::move(compliance);
   p.free_violation.resize(m);
   p.residual_scale.resize(m);
   p.kinds.reserve(rows.size());

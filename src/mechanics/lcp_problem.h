@@ -30,9 +30,10 @@ struct LcpProblem {
   Eigen::Index size() const { return free_violation.size(); }
 };
 
-/// The problem of `rows` with their compliance W (Compliance::matrix()).
+/// The problem of `rows` with their compliance W (Compliance::matrix(), or moved out of it by
+/// Compliance::take_matrix(), which spares a copy of W per step: a few MB in crowded contact).
 LcpProblem make_lcp_problem(std::span<const ConstraintRow> rows,
-                            const Eigen::SparseMatrix<double>& compliance);
+                            Eigen::SparseMatrix<double> compliance);
 
 /// δ = q + W λ [row unit].
 VecX violations(const LcpProblem& problem, const Eigen::Ref<const VecX>& impulse);

@@ -164,8 +164,8 @@ void Simulation::Impl::make_rows() {
 
 // W = h Σ H A⁻¹ Hᵀ, projected Gauss–Seidel for λ, the correction A⁻¹ Hᵀ λ of every component.
 PgsResult Simulation::Impl::solve_rows() {
-  const Compliance compliance(rows, model.components(), scene.info.time_step_s);
-  const LcpProblem problem = make_lcp_problem(rows, compliance.matrix());
+  Compliance compliance(rows, model.components(), scene.info.time_step_s);
+  const LcpProblem problem = make_lcp_problem(rows, compliance.take_matrix());
   impulse = scene.solver.warm_start ? memory.starting_impulse(rows) : VecX();
   const PgsResult result = solve_pgs(problem, pgs, impulse);
   if (result.outcome == PgsOutcome::not_finite) {
