@@ -8,6 +8,6 @@ filosim_add_module(collision
           internal/exact_pairs.cpp internal/gjk_pairs.cpp internal/gjk_query.cpp
           internal/narrowphase.cpp internal/nearest_pairs.cpp internal/obstacle_set.cpp internal/pair_geometry.cpp
           internal/plane_pairs.cpp internal/primitive_tree.cpp internal/proximity_component.cpp
-          internal/scene_obstacles.cpp
+          internal/scene_obstacles.cpp internal/separation.cpp
   PUBLIC_DEPS filosim::common filosim::scene filosim::geometry ext::bullet
   PRIVATE_DEPS ext::tbb)

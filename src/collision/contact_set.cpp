@@ -14,9 +14,22 @@ ContactSet::ContactSet(std::unique_ptr<ProximityLayer> layer) : layer_(std::move
   if (!layer_) throw std::invalid_argument("a contact set needs a proximity layer");
 }
 
+namespace {
+
+bool by_pair(const Contact& x, const Contact& y) { return x.primitives() < y.primitives(); }
+
+}  // namespace
+
 void ContactSet::hold() {
   const std::vector<Contact>& detected = layer_->detect();
   held_.assign(detected.begin(), detected.end());
+  // The held pairs with a filopodium, by pair, for measure(): sorted here, beside the free
+  // motion, rather than on the step's critical path.
+  held_filopodium_.clear();
+  for (const Contact& c : held_) {
+    if (c.with_filopodium()) held_filopodium_.push_back(c);
+  }
+  std::sort(held_filopodium_.begin(), held_filopodium_.end(), by_pair);
 }
 
 void ContactSet::carry_all_pairs_of(int component) {
@@ -37,16 +50,9 @@ bool ContactSet::always_carried(const Contact& c) const {
 }
 
 const std::vector<Contact>& ContactSet::measure() {
-  const auto by_pair = [](const Contact& x, const Contact& y) {
-    return x.primitives() < y.primitives();
-  };
-  // The held pairs with a filopodium, by pair: those of an always carried one are its only
-  // contacts, carried; the others are carried where their normal turned (contact_set.h).
-  held_filopodium_.clear();
-  for (const Contact& c : held_) {
-    if (c.with_filopodium()) held_filopodium_.push_back(c);
-  }
-  std::sort(held_filopodium_.begin(), held_filopodium_.end(), by_pair);
+  // The held pairs with a filopodium (by pair, from hold()): those of an always carried one are
+  // its only contacts, carried; the others are carried where their normal turned
+  // (contact_set.h).
   const auto held_record = [&](const Contact& c) -> const Contact* {
     const auto at = std::lower_bound(held_filopodium_.begin(), held_filopodium_.end(), c, by_pair);
     return at != held_filopodium_.end() && at->primitives() == c.primitives() ? &*at : nullptr;

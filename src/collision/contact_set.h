@@ -87,7 +87,7 @@ class ContactSet {
   std::vector<PrimitivePair> found_;  ///< sorted, scratch of measure()
   std::vector<Contact> missed_;
   std::vector<char> carried_components_;  ///< per component: carry_all_pairs_of() was called
-  std::vector<Contact> held_filopodium_;  ///< scratch of measure(): by pair
+  std::vector<Contact> held_filopodium_;  ///< the held pairs with a filopodium, by pair
   std::vector<std::size_t> turned_;       ///< scratch: contacts whose normal turned
   std::vector<Contact> starts_;           ///< scratch: their records at the start
   std::vector<Contact> carried_;          ///< scratch: those carried

@@ -1,5 +1,6 @@
 #include "collision/proximity_layer.h"
 
+#include <algorithm>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -20,9 +21,12 @@ struct ProximityLayer::Impl {
   ProximitySettings settings;
   ComponentList components;
   std::vector<PrimitivePair> candidates;
-  btDbvt traversal;  ///< only its stack is used, kept from detection to detection
+  std::vector<int> moved;  ///< scratch of refit()
+  btDbvt traversal;        ///< only its stack is used, kept from detection to detection
   std::vector<Contact> contacts;
-  std::vector<std::optional<Contact>> found;  ///< per candidate, in candidate order
+  /// The contacts of each run of kChunk candidates, in candidate order; kept from detection to
+  /// detection, so that their storage is reused.
+  std::vector<std::vector<Contact>> found;
   // One GJK solver per thread: a query keeps no state from one pair to the next (its simplex
   // is reset per pair), so which thread answers a pair does not change the answer.
   tbb::enumerable_thread_specific<GjkQuery> gjk;
@@ -82,11 +86,19 @@ struct ProximityLayer::Impl {
     });
   }
 
-  void refit() {
-    for (ProximityComponent& c : components) {
-      const bool moved = c.dirty || (c.obstacle && c.obstacle->follows_objects());
-      if (c.active && moved) c.refit(half_alarm());
+  // The trees of the components that moved, but for those left out: each reads and writes
+  // only its own, so they are refitted in parallel. A left-out one stays dirty and is refitted
+  // by the next detection that includes it.
+  void refit(std::span<const char> without) {
+    moved.clear();
+    for (int i = 0; i < static_cast<int>(components.size()); ++i) {
+      const ProximityComponent& c = components[static_cast<std::size_t>(i)];
+      const bool changed = c.dirty || (c.obstacle && c.obstacle->follows_objects());
+      if (c.active && changed && !left_out(without, i)) moved.push_back(i);
     }
+    tbb::parallel_for(std::size_t{0}, moved.size(), [this](std::size_t k) {
+      components[static_cast<std::size_t>(moved[k])].refit(half_alarm());
+    });
   }
 };
 
@@ -104,6 +116,9 @@ ProximityLayer::ProximityLayer(const ProximitySettings& settings) {
 ProximityLayer::~ProximityLayer() = default;
 
 namespace {
+
+// Candidates per task of the narrowphase: a few microseconds of work each.
+constexpr std::size_t kChunk = 64;
 
 // The alarm distance of measure(): beyond any scene, and finite, so that the squared cutoff
 // GJK is given (the bound plus the shapes' margins, squared) stays an ordinary number.
@@ -213,30 +228,33 @@ const std::vector<Contact>& ProximityLayer::detect(std::span<const char> without
   };
   const auto [gjk_before, epa_before] = gjk_counts();
   Stopwatch clock;
-  m.refit();
+  m.refit(without);
   f.refit_s = clock.seconds();
   clock.restart();
-  find_candidates(m.components, m.settings.classes, m.half_alarm(), m.traversal, m.candidates);
-  if (!without.empty()) {
-    const auto left_out = [without](int component) {
-      return static_cast<std::size_t>(component) < without.size() &&
-             without[static_cast<std::size_t>(component)] != 0;
-    };
-    std::erase_if(m.candidates, [&](const PrimitivePair& p) {
-      return left_out(p.component_a) || left_out(p.component_b);
-    });
-  }
+  find_candidates(m.components, m.settings.classes, m.half_alarm(), without, m.traversal,
+                  m.candidates);
   f.broadphase_s = clock.seconds();
   clock.restart();
   // The pairs in parallel, kept in candidate order: the same contacts for any thread count.
-  m.found.assign(m.candidates.size(), std::nullopt);
-  tbb::parallel_for(std::size_t{0}, m.candidates.size(), [&m](std::size_t i) {
-    m.found[i] =
-        narrowphase(m.components, m.candidates[i], m.gjk.local(), m.settings.alarm_distance_um);
+  // Most candidates are no contact, and most are rejected in a few bounds (separation.h): rather
+  // than a whole Contact slot written per candidate, each chunk of candidates collects its own
+  // contacts, concatenated in chunk order.
+  const std::size_t chunks = (m.candidates.size() + kChunk - 1) / kChunk;
+  if (m.found.size() < chunks) m.found.resize(chunks);
+  tbb::parallel_for(std::size_t{0}, chunks, [&m](std::size_t k) {
+    std::vector<Contact>& out = m.found[k];
+    out.clear();
+    GjkQuery& gjk = m.gjk.local();
+    const std::size_t end = std::min(m.candidates.size(), (k + 1) * kChunk);
+    for (std::size_t i = k * kChunk; i < end; ++i) {
+      if (auto c = narrowphase(m.components, m.candidates[i], gjk, m.settings.alarm_distance_um)) {
+        out.push_back(*c);
+      }
+    }
   });
   m.contacts.clear();
-  for (const std::optional<Contact>& c : m.found) {
-    if (c) m.contacts.push_back(*c);
+  for (std::size_t k = 0; k < chunks; ++k) {
+    m.contacts.insert(m.contacts.end(), m.found[k].begin(), m.found[k].end());
   }
   keep_one_row_per_plane(m.contacts);
   f.narrowphase_s = clock.seconds();

@@ -79,7 +79,8 @@ class ProximityLayer {
   /// Refit, broadphase, narrowphase: every primitive pair of an enabled class closer than the
   /// alarm distance, in a deterministic order. The reference is valid until the next call.
   /// Pairs with a component c for which `without[c]` is nonzero (ids past its end: none) are
-  /// not measured: a caller that would drop them (contact_set.h) saves their narrowphase.
+  /// not measured: a caller that would drop them (contact_set.h) saves their narrowphase, their
+  /// broadphase and the refit of c's tree (done by the next detection that includes c).
   const std::vector<Contact>& detect(std::span<const char> without = {});
   /// The contacts of pairs measured before (at the step's start, say) at the current positions,
   /// whatever their distance now (no alarm filter), in the given order: by the routines of

@@ -127,8 +127,14 @@ PointTriangleClosest closest_point_triangle(const Vec3& p, const Vec3& a, const 
   return finish(1.0 - v - w, v, w);
 }
 
-SegmentTriangleClosest closest_segment_triangle(const Vec3& a0, const Vec3& a1, const Vec3& t0,
-                                                const Vec3& t1, const Vec3& t2) {
+namespace {
+
+// closest_segment_triangle with the closest points of the segment's ends on the triangle given
+// (ends(e) for end e), which closest_triangle_triangle computes once per vertex rather than
+// once per edge through it.
+template <class Ends>
+SegmentTriangleClosest segment_triangle(const Vec3& a0, const Vec3& a1, const Vec3& t0,
+                                        const Vec3& t1, const Vec3& t2, const Ends& ends) {
   SegmentTriangleClosest best;
   double s = 0.0;
   Vec3 bary;
@@ -145,7 +151,7 @@ SegmentTriangleClosest closest_segment_triangle(const Vec3& a0, const Vec3& a1, 
   // segment and one of the triangle's edges.
   for (int end = 0; end < 2; ++end) {
     const Vec3& p = end == 0 ? a0 : a1;
-    const auto c = closest_point_triangle(p, t0, t1, t2);
+    const PointTriangleClosest& c = ends(end);
     if (c.distance < best.distance) {
       best.s = end;
       best.barycentric = c.barycentric;
@@ -171,17 +177,37 @@ SegmentTriangleClosest closest_segment_triangle(const Vec3& a0, const Vec3& a1, 
   return best;
 }
 
+}  // namespace
+
+SegmentTriangleClosest closest_segment_triangle(const Vec3& a0, const Vec3& a1, const Vec3& t0,
+                                                const Vec3& t1, const Vec3& t2) {
+  PointTriangleClosest c;
+  return segment_triangle(a0, a1, t0, t1, t2, [&](int end) -> const PointTriangleClosest& {
+    c = closest_point_triangle(end == 0 ? a0 : a1, t0, t1, t2);
+    return c;
+  });
+}
+
 TriangleTriangleClosest closest_triangle_triangle(const Vec3& a0, const Vec3& a1, const Vec3& a2,
                                                   const Vec3& b0, const Vec3& b1, const Vec3& b2) {
   const std::array<const Vec3*, 3> a = {&a0, &a1, &a2};
   const std::array<const Vec3*, 3> b = {&b0, &b1, &b2};
+  // Each vertex against the other triangle, once: it ends two edges.
+  std::array<PointTriangleClosest, 3> a_on_b, b_on_a;
+  for (int i = 0; i < 3; ++i) {
+    a_on_b[i] = closest_point_triangle(*a[i], b0, b1, b2);
+    b_on_a[i] = closest_point_triangle(*b[i], a0, a1, a2);
+  }
   TriangleTriangleClosest best;
   best.distance = std::numeric_limits<double>::infinity();
   // Edges of one triangle against the other triangle cover intersections, edge–edge and
   // vertex–face closest pairs: the minimum of two triangles' distance is always among them.
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3;
-    const auto ea = closest_segment_triangle(*a[i], *a[j], b0, b1, b2);
+    const auto ends_of = [i, j](const std::array<PointTriangleClosest, 3>& on) {
+      return [&on, i, j](int end) -> const PointTriangleClosest& { return on[end == 0 ? i : j]; };
+    };
+    const auto ea = segment_triangle(*a[i], *a[j], b0, b1, b2, ends_of(a_on_b));
     if (ea.distance < best.distance) {
       best.barycentric_a = Vec3::Zero();
       best.barycentric_a[i] = 1.0 - ea.s;
@@ -191,7 +217,7 @@ TriangleTriangleClosest closest_triangle_triangle(const Vec3& a0, const Vec3& a1
       best.q = ea.q;
       best.distance = ea.distance;
     }
-    const auto eb = closest_segment_triangle(*b[i], *b[j], a0, a1, a2);
+    const auto eb = segment_triangle(*b[i], *b[j], a0, a1, a2, ends_of(b_on_a));
     if (eb.distance < best.distance) {
       best.barycentric_b = Vec3::Zero();
       best.barycentric_b[i] = 1.0 - eb.s;

@@ -3,7 +3,7 @@ filosim_add_test_suite(collision
           test_filters_and_classes.cpp test_obstacles.cpp test_mesh_file.cpp
           test_bullet_user.cpp test_scene_proximity.cpp test_bullet_setup.cpp
           test_contact_vtk.cpp test_mesh_obstacles.cpp box_mesh.cpp test_bullet_file_check.cpp
-          test_contact_set.cpp
+          test_contact_set.cpp test_separation.cpp
   LIBS filosim::collision)
 
 # A Bullet user's program built against the installed package only (consumer/): installs the

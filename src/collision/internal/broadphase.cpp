@@ -94,7 +94,9 @@ void component_pair(ComponentList& comps, int a, int b, PairClass cls, double ha
 
 // Component pairs (i < j) whose root boxes overlap, by sweeping their x extents, and every
 // pairing with an obstacle that has planes (unbounded); sorted, so contacts come in one order.
-std::vector<std::pair<int, int>> overlapping_components(const ComponentList& comps) {
+// Left-out components are in none.
+std::vector<std::pair<int, int>> overlapping_components(const ComponentList& comps,
+                                                        std::span<const char> without) {
   struct Extent {
     double lo, hi;
     int id;
@@ -103,7 +105,7 @@ std::vector<std::pair<int, int>> overlapping_components(const ComponentList& com
   std::vector<int> unbounded;
   for (int i = 0; i < static_cast<int>(comps.size()); ++i) {
     const ProximityComponent& c = comps[i];
-    if (!c.active) continue;
+    if (!c.active || left_out(without, i)) continue;
     if (c.obstacle && !c.obstacle->planes().empty()) unbounded.push_back(i);
     if (!c.tree.empty()) {
       boxes.push_back({c.tree.root()->volume.Mins().x(), c.tree.root()->volume.Maxs().x(), i});
@@ -122,7 +124,9 @@ std::vector<std::pair<int, int>> overlapping_components(const ComponentList& com
   }
   for (const int u : unbounded) {
     for (int i = 0; i < static_cast<int>(comps.size()); ++i) {
-      if (i != u && comps[i].active) pairs.emplace_back(std::min(i, u), std::max(i, u));
+      if (i != u && comps[i].active && !left_out(without, i)) {
+        pairs.emplace_back(std::min(i, u), std::max(i, u));
+      }
     }
   }
   std::sort(pairs.begin(), pairs.end());
@@ -133,19 +137,22 @@ std::vector<std::pair<int, int>> overlapping_components(const ComponentList& com
 }  // namespace
 
 void find_candidates(ComponentList& comps, const CollisionClasses& classes, double half_alarm_um,
-                     btDbvt& scratch, std::vector<PrimitivePair>& out) {
+                     std::span<const char> without, btDbvt& scratch,
+                     std::vector<PrimitivePair>& out) {
   out.clear();
   const int n = static_cast<int>(comps.size());
   if (classes.self) {
     for (int i = 0; i < n; ++i) {
       ProximityComponent& x = comps[i];
-      if (!x.active || x.kind != ComponentKind::chain || x.tree.empty()) continue;
+      if (!x.active || x.kind != ComponentKind::chain || x.tree.empty() || left_out(without, i)) {
+        continue;
+      }
       LeafPairs leaves(out, PrimitivePair{i, -1, i, -1, PairClass::self});
       leaves.filter_neighbours(x.chain.get());
       scratch.collideTTpersistentStack(x.tree.root(), x.tree.root(), leaves);
     }
   }
-  for (const auto& [i, j] : overlapping_components(comps)) {
+  for (const auto& [i, j] : overlapping_components(comps, without)) {
     const auto cls = pair_class(comps[i], comps[j], false);
     if (!cls || !enabled(classes, *cls)) continue;
     if (comps[i].kind == ComponentKind::obstacle) {

@@ -4,6 +4,7 @@
 #include <array>
 
 #include "collision/directional_depth.h"
+#include "collision/internal/separation.h"
 #include "geometry/closest_points.h"
 
 namespace filosim {
@@ -93,6 +94,7 @@ bool nearer_another_side(const MeshFace& face, const Vec3& point, double depth) 
 
 std::optional<PairGeometry> triangle_pair(const TriangleVertices& a, const TriangleVertices& b,
                                           double alarm_um) {
+  if (certainly_apart(a, b, alarm_um)) return std::nullopt;
   const auto c = closest_triangle_triangle(a[0], a[1], a[2], b[0], b[1], b[2]);
   if (!(c.distance < alarm_um)) return std::nullopt;
   const Vec3 m = outward_normal(a) - outward_normal(b);

@@ -5,6 +5,7 @@
 #include <BulletCollision/CollisionShapes/btTriangleShape.h>
 
 #include "collision/directional_depth.h"
+#include "collision/internal/separation.h"
 #include "geometry/closest_points.h"
 
 namespace filosim {
@@ -78,6 +79,8 @@ void outward_depth(const Capsule& c, const TriangleVertices& t, const Vec3& outw
 
 std::optional<PairGeometry> capsule_triangle(GjkQuery& gjk, const Capsule& capsule,
                                              const TriangleVertices& triangle, double alarm_um) {
+  // GJK's distance is surface to surface: the axis must reach within the radius plus the alarm.
+  if (certainly_apart(capsule.axis, triangle, alarm_um + capsule.radius_um)) return std::nullopt;
   const btCapsuleShape shape(capsule.radius_um, (capsule.axis[1] - capsule.axis[0]).norm());
   const BulletTriangle tri(triangle);
   const auto r = gjk.closest(shape, capsule_pose(capsule), tri.shape, identity(), alarm_um);

@@ -38,7 +38,19 @@ void ProximityComponent::rebuild_tree(double half_alarm_um) {
 }
 
 void ProximityComponent::refit(double half_alarm_um) {
-  tree.refit([&](int i) { return volume(i, half_alarm_um); });
+  // One loop per kind, so that each leaf's box is computed inline: through volume(), a call into
+  // another file and a switch per leaf, the refit was the profile's largest detection item.
+  switch (kind) {
+    case ComponentKind::body:
+      tree.refit([&](int i) { return body->volume(i, half_alarm_um); });
+      break;
+    case ComponentKind::chain:
+      tree.refit([&](int i) { return chain->volume(i, half_alarm_um); });
+      break;
+    case ComponentKind::obstacle:
+      tree.refit([&](int i) { return obstacle->volume(i, half_alarm_um); });
+      break;
+  }
   dirty = false;
 }
 

@@ -4,6 +4,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <span>
 
 #include "collision/contact.h"
 #include "collision/internal/capsule_chain.h"
@@ -41,6 +42,12 @@ struct ProximityComponent {
 
 /// Components by id; a deque, so adding one moves none of the others.
 using ComponentList = std::deque<ProximityComponent>;
+
+/// Whether a detection leaves the component out: `without[c]` nonzero (ids past its end: no).
+inline bool left_out(std::span<const char> without, int component) {
+  return static_cast<std::size_t>(component) < without.size() &&
+         without[static_cast<std::size_t>(component)] != 0;
+}
 
 /// The class of pairs between x and y (which may be the same component), or none when no
 /// class holds them (two obstacles, a body with itself or with its own cell's body).
