@@ -137,7 +137,10 @@ Compliance::Compliance(std::span<const ConstraintRow> rows, std::span<Component*
     }
   });
 
-  w_ = scatter_blocks(blocks);
+  // Swapped in: Eigen 3.4's SparseMatrix has no move assignment, so `w_ = scatter_blocks(…)`
+  // copied W.
+  SparseMatrix w = scatter_blocks(blocks);
+  w_.swap(w);
 }
 
 SparseMatrix Compliance::scatter_blocks(const std::vector<MatX>& blocks) const {

@@ -16,7 +16,6 @@
 // (~4 nnz(L) flops for a body, O(36 n) for a beam chain), the only way the Component interface
 // moves a component (rotations advance through its exponential map).
 #include <span>
-#include <utility>
 #include <vector>
 
 #include <Eigen/SparseCore>
@@ -43,7 +42,11 @@ class Compliance {
   const SparseMatrix& matrix() const { return w_; }
   /// Moves W out (make_lcp_problem); matrix() is empty afterwards. The rest (rows_of(),
   /// jacobian(), apply_correction()) does not use W.
-  SparseMatrix take_matrix() { return std::move(w_); }
+  SparseMatrix take_matrix() {
+    SparseMatrix out;
+    out.swap(w_);  // Eigen 3.4's SparseMatrix has no move constructor: std::move would copy
+    return out;
+  }
 
   /// The components that at least one row touches, ascending.
   const std::vector<int>& touched_components() const { return touched_; }

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <utility>
 
 namespace filosim {
 
@@ -15,7 +14,7 @@ LcpProblem make_lcp_problem(std::span<const ConstraintRow> rows,
     throw std::invalid_argument("make_lcp_problem: W is not rows × rows");
   }
   LcpProblem p;
-  p.compliance = std::move(compliance);
+  p.compliance.swap(compliance);  // no move assignment in Eigen 3.4's SparseMatrix
   p.free_violation.resize(m);
   p.residual_scale.resize(m);
   p.kinds.reserve(rows.size());
