@@ -158,8 +158,10 @@ MatX RestCompliance::quadratic_form(const NodeGroupedRows& rows) {
   const auto used = 3 * static_cast<Eigen::Index>(node_.size());
   t_.setZero(used, k);
   const Eigen::Index stride = blocks_.outerStride();
+  bundle_begin_.clear();
   for (Eigen::Index r = 0; r < k;) {
     const Eigen::Index bundle = same_nodes_from(rows, r, 3);
+    bundle_begin_.push_back(r);
     for (int j = 0; j < rows.begin[r + 1] - rows.begin[r]; ++j) {
       std::array<Vec3, 3> e{};
       std::array<double*, 3> t{};
@@ -183,16 +185,32 @@ MatX RestCompliance::quadratic_form(const NodeGroupedRows& rows) {
     }
     r += bundle;
   }
+  // W's entries by the same bundles: a node's three entries of T are read once for a bundle's
+  // rows, each entry summed over its groups in order as before. The bundle holding r may
+  // start before it; its rows above r are computed and dropped.
+  bundle_begin_.push_back(k);
   MatX w(k, k);
+  std::size_t first_bundle = 0;
   for (Eigen::Index r = 0; r < k; ++r) {
-    for (Eigen::Index s = r; s < k; ++s) {
-      double sum = 0.0;
-      for (int g = rows.begin[s]; g < rows.begin[s + 1]; ++g) {
+    while (bundle_begin_[first_bundle + 1] <= r) ++first_bundle;
+    for (std::size_t q = first_bundle; q + 1 < bundle_begin_.size(); ++q) {
+      const Eigen::Index s0 = bundle_begin_[q];
+      const Eigen::Index bundle = bundle_begin_[q + 1] - s0;
+      std::array<double, 3> sum{};
+      for (int j = 0; j < rows.begin[s0 + 1] - rows.begin[s0]; ++j) {
+        const int g = rows.begin[s0] + j;
         const Eigen::Index row = 3 * slot_[static_cast<std::size_t>(rows.node[g])];
-        sum += rows.entry[g].dot(t_.block<3, 1>(row, r));
+        const Vec3 t = t_.block<3, 1>(row, r);
+        for (Eigen::Index b = 0; b < bundle; ++b) {
+          sum[static_cast<std::size_t>(b)] +=
+              rows.entry[static_cast<std::size_t>(rows.begin[s0 + b] + j)].dot(t);
+        }
       }
-      w(s, r) = sum;
-      w(r, s) = sum;
+      for (Eigen::Index b = 0; b < bundle; ++b) {
+        if (s0 + b < r) continue;
+        w(s0 + b, r) = sum[static_cast<std::size_t>(b)];
+        w(r, s0 + b) = sum[static_cast<std::size_t>(b)];
+      }
     }
   }
   return w;

@@ -84,6 +84,7 @@ class RestCompliance {
   MatX blocks_;                     ///< C by slots, 3 capacity square; the used part 3p × 3p
   // Workspaces of quadratic_form, kept so that a step allocates nothing once they have grown.
   std::vector<Eigen::Index> fresh_;
+  std::vector<Eigen::Index> bundle_begin_;  ///< the first row of each run of rows on the same nodes
   MatX t_;
 };
 
