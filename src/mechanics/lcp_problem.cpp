@@ -121,9 +121,13 @@ std::vector<Eigen::Index> non_finite_rows(const LcpProblem& problem,
     }
   }
   const Eigen::SparseMatrix<double>& w = problem.compliance;
-  for (Eigen::Index j = 0; j < w.outerSize(); ++j) {
-    for (Eigen::SparseMatrix<double>::InnerIterator it(w, j); it; ++it) {
-      if (!std::isfinite(it.value())) bad[it.row()] = bad[j] = 1;
+  // W's entries are looked at one by one only when one of them is not finite (or W is not
+  // compressed): that pass was a quarter of a solve's set-up.
+  if (!w.isCompressed() || !Eigen::Map<const VecX>(w.valuePtr(), w.nonZeros()).allFinite()) {
+    for (Eigen::Index j = 0; j < w.outerSize(); ++j) {
+      for (Eigen::SparseMatrix<double>::InnerIterator it(w, j); it; ++it) {
+        if (!std::isfinite(it.value())) bad[it.row()] = bad[j] = 1;
+      }
     }
   }
   std::vector<Eigen::Index> out;

@@ -34,9 +34,15 @@ MatX diagonal_block(const Sparse& w, const std::vector<Eigen::Index>& rows) {
   const auto b = static_cast<Eigen::Index>(rows.size());
   MatX block = MatX::Zero(b, b);
   for (Eigen::Index l = 0; l < b; ++l) {
-    for (Sparse::InnerIterator it(w, rows[l]); it; ++it) {
-      const auto pos = std::lower_bound(rows.begin(), rows.end(), it.row());
-      if (pos != rows.end() && *pos == it.row()) block(pos - rows.begin(), l) = it.value();
+    // Only the part of the column between the block's first and last row (its rows are
+    // sorted): a root's six adjacent rows, where the whole column spans every row of its body.
+    const int* const begin = w.innerIndexPtr() + w.outerIndexPtr()[rows[l]];
+    const int* const end = w.innerIndexPtr() + w.outerIndexPtr()[rows[l] + 1];
+    const int* p = std::lower_bound(begin, end, rows.front());
+    for (; p != end && *p <= rows.back(); ++p) {
+      const auto pos = std::lower_bound(rows.begin(), rows.end(), *p);
+      if (pos != rows.end() && *pos == *p)
+        block(pos - rows.begin(), l) = w.valuePtr()[p - w.innerIndexPtr()];
     }
   }
   return block;
