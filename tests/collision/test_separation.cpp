@@ -20,17 +20,20 @@ Vec3 near(RandomStream& rng, const Vec3& centre, double spread) {
                        rng.uniform(-spread, spread));
 }
 
-// Random primitives of about 0.5 µm whose centres are up to 1.5 µm apart: many overlap, many
-// are apart by a little more or less than the reach.
-TEST(Separation, TrianglePairsItRejectsAreBeyondTheReach) {
-  RandomStream rng(7);
+// Random primitives of about 0.5 µm, an N-point one (a segment: 2, a triangle: 3) and a
+// triangle, whose centres are up to 1.5 µm apart: many overlap, many are apart by a little
+// more or less than the reach. `distance` is the exact closest-points distance of the pair.
+template <std::size_t N, class Distance>
+void expect_rejected_pairs_beyond_the_reach(int seed, Distance distance) {
+  RandomStream rng(seed);
   int rejected = 0, beyond = 0;
   for (int k = 0; k < 100000; ++k) {
     const Vec3 ca = near(rng, Vec3(20, 20, 10), 0.5);
     const Vec3 cb = near(rng, ca, 1.5);
-    const TriangleVertices a{near(rng, ca, 0.5), near(rng, ca, 0.5), near(rng, ca, 0.5)};
+    std::array<Vec3, N> a;
+    for (Vec3& v : a) v = near(rng, ca, 0.5);
     const TriangleVertices b{near(rng, cb, 0.5), near(rng, cb, 0.5), near(rng, cb, 0.5)};
-    const double d = closest_triangle_triangle(a[0], a[1], a[2], b[0], b[1], b[2]).distance;
+    const double d = distance(a, b);
     if (d > 1.01 * kReach) ++beyond;
     if (!certainly_apart(a, b, kReach)) continue;
     ++rejected;
@@ -39,21 +42,16 @@ TEST(Separation, TrianglePairsItRejectsAreBeyondTheReach) {
   EXPECT_GT(rejected, beyond / 2);
 }
 
+TEST(Separation, TrianglePairsItRejectsAreBeyondTheReach) {
+  expect_rejected_pairs_beyond_the_reach<3>(7, [](const auto& a, const TriangleVertices& b) {
+    return closest_triangle_triangle(a[0], a[1], a[2], b[0], b[1], b[2]).distance;
+  });
+}
+
 TEST(Separation, SegmentTrianglePairsItRejectsAreBeyondTheReach) {
-  RandomStream rng(11);
-  int rejected = 0, beyond = 0;
-  for (int k = 0; k < 100000; ++k) {
-    const Vec3 ca = near(rng, Vec3(20, 20, 10), 0.5);
-    const Vec3 cb = near(rng, ca, 1.5);
-    const std::array<Vec3, 2> s{near(rng, ca, 0.5), near(rng, ca, 0.5)};
-    const TriangleVertices t{near(rng, cb, 0.5), near(rng, cb, 0.5), near(rng, cb, 0.5)};
-    const double d = closest_segment_triangle(s[0], s[1], t[0], t[1], t[2]).distance;
-    if (d > 1.01 * kReach) ++beyond;
-    if (!certainly_apart(s, t, kReach)) continue;
-    ++rejected;
-    ASSERT_GE(d, kReach) << "pair " << k;
-  }
-  EXPECT_GT(rejected, beyond / 2);
+  expect_rejected_pairs_beyond_the_reach<2>(11, [](const auto& s, const TriangleVertices& t) {
+    return closest_segment_triangle(s[0], s[1], t[0], t[1], t[2]).distance;
+  });
 }
 
 // Touching and degenerate primitives are never rejected.
