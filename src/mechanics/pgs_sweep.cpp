@@ -36,8 +36,10 @@ MatX diagonal_block(const Sparse& w, const std::vector<Eigen::Index>& rows) {
   for (Eigen::Index l = 0; l < b; ++l) {
     // Only the part of the column between the block's first and last row (its rows are
     // sorted): a root's six adjacent rows, where the whole column spans every row of its body.
-    const int* const begin = w.innerIndexPtr() + w.outerIndexPtr()[rows[l]];
-    const int* const end = w.innerIndexPtr() + w.outerIndexPtr()[rows[l] + 1];
+    const Eigen::Index j = rows[l];
+    const int* const begin = w.innerIndexPtr() + w.outerIndexPtr()[j];
+    const int* const end = w.isCompressed() ? w.innerIndexPtr() + w.outerIndexPtr()[j + 1]
+                                            : begin + w.innerNonZeroPtr()[j];
     const int* p = std::lower_bound(begin, end, rows.front());
     for (; p != end && *p <= rows.back(); ++p) {
       const auto pos = std::lower_bound(rows.begin(), rows.end(), *p);
@@ -54,10 +56,7 @@ MatX diagonal_block(const Sparse& w, const std::vector<Eigen::Index>& rows) {
 // set-up (0.77 of 2.9 s of projected Gauss-Seidel in the compressed two-cell paper scene).
 void factor_row(GaussSeidelUnit& u, const Sparse& w, double rank_tolerance) {
   const Eigen::Index i = u.rows[0];
-  double entry = 0;
-  for (Sparse::InnerIterator it(w, i); it; ++it) {
-    if (it.row() == i) entry = it.value();
-  }
+  const double entry = w.coeff(i, i);  // a binary search in column i; 0 if not stored
   const double scale = entry > 0 ? 1 / std::sqrt(entry) : 0;
   const double scaled = (scale * entry) * scale;
   u.inverse.resize(1, 1);
