@@ -1,6 +1,7 @@
 // Roots under tip forces (scenes/validation/roots_under_tip_forces.toml): each filopodium's
 // first node stays on its barycentric root point, and a clamped root's frame turns with the
-// body's local rotation, audited from the positions of every step.
+// body's local rotation, audited from the positions of every step; and the orientation rows'
+// body entries against a finite difference of that rotation.
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
@@ -8,6 +9,11 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "common/random.h"
+#include "geometry/build_geometry.h"
+#include "mechanics/rotation.h"
+#include "sim/mechanical_model.h"
+#include "sim/root_attachment.h"
 #include "sim_fixtures.h"
 
 namespace filosim {
@@ -98,6 +104,65 @@ TEST(Roots, StayOnTheBodyAndAClampedFrameTurnsWithIt) {
     EXPECT_GT(body_turn[i], 1e-2) << i;  // the body really turned there
   }
   EXPECT_GT(frame_error[2], 0.1);  // a pinned root's frame is free
+}
+
+// The orientation rows' entries over the body are the linearised rate of the body's local
+// rotation, ω = ½ curl v of the root's neighbourhood (root_attachment.h): against the central
+// difference of the independently written local_rotation() along a random velocity field,
+// exactly (to the difference's accuracy) on a rigidly turned body, and to the order of the
+// strain on a strained one ("small strain, any rotation").
+TEST(Roots, OrientationRowsAreTheRateOfTheBodysLocalRotation) {
+  const Scene scene = test::validation_scene("roots_under_tip_forces.toml");
+  const Geometry g = build_geometry(scene);
+  MechanicalModel model(scene, g);
+  TetBody& body = model.body(0);
+  const TetMesh& mesh = g.cells[0].mesh;
+  RandomStream random = RandomStream(3).child("root_rows");
+  const Mat3 turn = Eigen::AngleAxisd(0.7, Vec3(1, 2, -1).normalized()).toRotationMatrix();
+  Mat3X strain_field(3, mesh.node_count()), v(3, mesh.node_count());
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    strain_field.data()[i] = random.normal();
+    v.data()[i] = random.normal();
+  }
+  VecX v_free(body.dof_count());  // v over the free DoFs; the driven core does not move
+  for (Eigen::Index i = 0; i < mesh.node_count(); ++i) {
+    const Eigen::Index d = body.dof_index(i);
+    if (d >= 0) {
+      v_free.segment<3>(d) = v.col(i);
+    } else {
+      v.col(i).setZero();
+    }
+  }
+  for (const double strain : {0.0, 2e-3}) {
+    const Mat3X x = turn * (mesh.rest_positions + strain * strain_field);
+    body.set_positions(x);
+    int clamped = 0;
+    for (std::size_t f = 0; f < g.filopodia.size(); ++f) {
+      if (g.filopodia[f].root != RootKind::clamped) continue;
+      ++clamped;
+      const RootAttachment root(g.cells[0], g.filopodia[f], 0, 1);
+      std::vector<ConstraintRow> rows;
+      root.append_rows(body, model.chain(static_cast<int>(f)), 0, rows);
+      ASSERT_EQ(rows.size(), 6u);
+      // Row 3 + k: ω_beam,k − ω_body,k; its body entries give −ω_body,k for the velocity v.
+      Vec3 predicted = Vec3::Zero();
+      for (int k = 0; k < 3; ++k) {
+        for (const ConstraintEntry& e : rows[static_cast<std::size_t>(3 + k)].entries) {
+          if (e.component == 0) predicted[k] -= e.coefficient * v_free[e.dof];
+        }
+      }
+      const double eps = 1e-6;
+      const int tet = g.filopodia[f].root_embedding.tet;
+      const Quat ahead(local_rotation(mesh, tet, x + eps * v));
+      const Quat behind(local_rotation(mesh, tet, x - eps * v));
+      const Vec3 measured = rotation_difference(ahead, behind) / (2 * eps);
+      const double tolerance = strain == 0.0 ? 1e-6 : 2 * strain;  // measured: 5e-10, 1e-3
+      EXPECT_LT((predicted - measured).norm(), tolerance * measured.norm())
+          << "filopodium " << f << ", strain " << strain << ": " << predicted.transpose()
+          << " against " << measured.transpose();
+    }
+    EXPECT_EQ(clamped, 2);
+  }
 }
 
 }  // namespace
