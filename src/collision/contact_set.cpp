@@ -40,11 +40,14 @@ void ContactSet::carry_all_pairs_of(int component) {
   carried_components_[static_cast<std::size_t>(component)] = 1;
 }
 
+bool ContactSet::carries_all_pairs_of(int component) const {
+  return component >= 0 && static_cast<std::size_t>(component) < carried_components_.size() &&
+         carried_components_[static_cast<std::size_t>(component)];
+}
+
 bool ContactSet::always_carried(const Contact& c) const {
   const auto of = [this](const ContactSide& s) {
-    return s.kind == PrimitiveKind::segment &&
-           static_cast<std::size_t>(s.component) < carried_components_.size() &&
-           carried_components_[static_cast<std::size_t>(s.component)];
+    return s.kind == PrimitiveKind::segment && carries_all_pairs_of(s.component);
   };
   return of(c.a) || of(c.b);
 }

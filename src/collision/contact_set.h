@@ -60,6 +60,8 @@ class ContactSet {
   /// Every held pair with this component (a filopodium) keeps its start's linearisation, its
   /// normal turned or not, and its pairs are left out of the detection at the free positions.
   void carry_all_pairs_of(int component);
+  /// Whether carry_all_pairs_of(component) was called.
+  bool carries_all_pairs_of(int component) const;
 
   /// Holds the pairs within the alarm distance at the layer's current positions (the step's
   /// start) for the next measure().

@@ -74,8 +74,6 @@ struct Simulation::Impl {
   static inline const std::vector<Contact> no_contacts;
   std::vector<ConstraintRow> rows;
   VecX impulse, violation_after;
-  // Chains whose contacts are only the pairs held at the step's start (lightened filopodia).
-  std::vector<int> carried_chains;
   bool warned_infeasible = false, warned_unconverged = false, warned_fast = false;
 
   void count_fast_filopodia();
@@ -88,9 +86,7 @@ Simulation::Impl::Impl(const Scene& s, const Geometry& g)
     // A lightened filopodium moves too far in its free motion for its pairs to be measured
     // again there (collision/contact_set.h).
     for (int f = 0; f < model.chain_count(); ++f) {
-      if (model.chain(f).floor_scale() >= 1.0) continue;
-      contact_set->carry_all_pairs_of(index.filopodium(f));
-      carried_chains.push_back(f);
+      if (model.chain(f).floor_scale() < 1.0) contact_set->carry_all_pairs_of(index.filopodium(f));
     }
   }
   for (std::size_t c = 0; c < g.cells.size(); ++c) {
@@ -312,9 +308,11 @@ void Simulation::Impl::hold_beside_free_motion() {
 // distance there (collision/contact_set.h): a step that moves it farther than that, less the
 // gap kept, may have made a contact that only the next step sees. Counted, and said once.
 void Simulation::Impl::count_fast_filopodia() {
+  if (!contact_set) return;
   const double reach_um = scene.solver.alarm_distance_um - scene.solver.contact_distance_um;
-  for (const int f : carried_chains) {
+  for (int f = 0; f < model.chain_count(); ++f) {
     const int id = index.filopodium(f);
+    if (!contact_set->carries_all_pairs_of(id)) continue;
     const double moved_um = guard.farthest_motion_um(id);
     if (moved_um <= reach_um) continue;
     ++record.fast_filopodia;

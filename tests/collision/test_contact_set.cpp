@@ -154,7 +154,10 @@ void expect_carried(const Contact& c, const Contact& h, const Vec3& motion_a,
 // again or not and reported once; the pairs of two surfaces are measured again as before.
 TEST_F(HeldPairs, AnAlwaysCarriedFilopodiumKeepsEveryPairsStartLinearisation) {
   ContactSet set(layer(kAlarm));
+  EXPECT_FALSE(set.carries_all_pairs_of(2));
   set.carry_all_pairs_of(2);
+  EXPECT_TRUE(set.carries_all_pairs_of(2));
+  EXPECT_FALSE(set.carries_all_pairs_of(1));
   EXPECT_THROW(set.carry_all_pairs_of(3), std::out_of_range);
   set.hold();
   std::map<PairKey, Contact> held = held_with_filopodium(set);
