@@ -33,6 +33,7 @@ filosim_add_module(mechanics
           lcp_problem.cpp
           mode_damping.cpp
           pgs.cpp
+          pgs_projected_path.cpp
           pgs_subspace.cpp
           pgs_sweep.cpp
   PUBLIC_DEPS filosim::common filosim::geometry filosim::scene

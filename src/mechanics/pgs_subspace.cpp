@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mechanics/dense_cholesky.h"
+#include "mechanics/pgs_projected_path.h"
 
 namespace filosim {
 namespace {
@@ -184,6 +185,12 @@ bool solve_active_direct(const LcpProblem& problem, const std::vector<Eigen::Ind
   return true;
 }
 
+// How far f at `candidate` may lie above f0 by rounding alone.
+double f_rounding(const LcpProblem& problem, double f0, double f, const VecX& candidate) {
+  return 64 * std::numeric_limits<double>::epsilon() *
+         (std::abs(f0) + std::abs(f) + candidate.cwiseAbs().dot(problem.free_violation.cwiseAbs()));
+}
+
 // Moves to `candidate` if it does not raise f above f0 (beyond the rounding of f: close to the
 // solution f changes by less than its last bit) and lowers the worst residual below r0. A
 // candidate whose δ cannot be computed to the tolerance (impulses that cancel, as along the
@@ -194,10 +201,8 @@ bool take_if_better(const LcpProblem& problem, double threshold_um, const VecX& 
                     double f0, double r0, VecX& impulse, VecX& violation) {
   VecX delta = violations(problem, candidate);
   const double f = objective(problem, candidate, delta);
-  const double rounding =
-      64 * std::numeric_limits<double>::epsilon() *
-      (std::abs(f0) + std::abs(f) + candidate.cwiseAbs().dot(problem.free_violation.cwiseAbs()));
-  if (!(f <= f0 + rounding) || !(worst_residual(problem, delta, candidate).residual < r0)) {
+  if (!(f <= f0 + f_rounding(problem, f0, f, candidate)) ||
+      !(worst_residual(problem, delta, candidate).residual < r0)) {
     return false;
   }
   if (violation_roundoff_um(problem, candidate) > threshold_um) return false;
@@ -246,17 +251,27 @@ SubspaceStep subspace_step(const LcpProblem& problem, double threshold_um, int b
     // Releasing one contact per solve is slow where the sweeps left dozens pressed that the
     // solution leaves open (a redundant patch). First try the projected path beyond the first
     // release, halving from the target towards it: a point there that does not raise f releases
-    // every contact that has crossed zero at once (a projected search, each try one product
-    // with W). Only towards a direct solve's target: conjugate gradients stopped on a null
-    // direction may leave one that f falls along without bound (an infeasible problem), and a
-    // jump along it would bury the growth of λ that proves infeasibility.
+    // every contact that has crossed zero at once (a projected search, each try costing the
+    // columns of W of the contacts it clamps: ProjectedPath). Only towards a direct solve's target:
+    // conjugate gradients stopped on a null direction may leave one that f falls along without
+    // bound (an infeasible problem), and a jump along it would bury the growth of λ that proves
+    // infeasibility.
     bool released_many = false;
-    for (double s = 0.5; direct && s > t && step.cg_iterations < budget; s *= 0.5) {
-      ++step.cg_iterations;
-      if (take_if_better(problem, threshold_um, projected(problem, impulse + s * direction), f0,
-                         std::numeric_limits<double>::infinity(), impulse, violation)) {
-        released_many = true;
-        break;
+    if (direct && 0.5 > t) {
+      ProjectedPath path(problem, impulse, violation, direction);
+      for (double s = 0.5; s > t && step.cg_iterations < budget; s *= 0.5) {
+        ++step.cg_iterations;
+        VecX candidate, delta;
+        path.at(s, candidate, delta);
+        // Most points raise f (the test below, on the path's δ); the one that does not is
+        // taken only if it passes again on its own exact δ.
+        const double f = objective(problem, candidate, delta);
+        if (!(f <= f0 + f_rounding(problem, f0, f, candidate))) continue;
+        if (take_if_better(problem, threshold_um, candidate, f0,
+                           std::numeric_limits<double>::infinity(), impulse, violation)) {
+          released_many = true;
+          break;
+        }
       }
     }
     if (released_many) {

@@ -33,6 +33,7 @@ filosim_add_test_suite(mechanics
           test_lcp_enumeration.cpp
           test_pgs.cpp
           test_pgs_infeasible.cpp
+          test_pgs_projected_path.cpp
           test_pinned_chain.cpp
   LIBS filosim::mechanics ext::tbb)
 
