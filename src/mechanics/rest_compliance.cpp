@@ -4,6 +4,7 @@
 #include <array>
 #include <cassert>
 #include <span>
+#include <stdexcept>
 
 #include "common/error.h"
 
@@ -58,7 +59,37 @@ void RestCompliance::factorize(const SparseUpper& rest_system) {
   factor_.keep_single_precision_factor();
   slot_.assign(static_cast<std::size_t>(rest_system.rows() / 3), -1);
   node_.clear();
+  additions_.clear();
   blocks_.resize(0, 0);
+}
+
+void RestCompliance::rebuild(const std::vector<Eigen::Index>& nodes) {
+  if (!ready()) throw std::logic_error("RestCompliance: restored before A0 was factorised");
+  const std::vector<Eigen::Index> calls = std::move(additions_);
+  std::ranges::fill(slot_, -1);
+  node_.clear();
+  additions_.clear();
+  blocks_.resize(0, 0);
+  std::size_t next = 0;
+  for (const Eigen::Index count : calls) {
+    if (count < 1 || next + static_cast<std::size_t>(count) > nodes.size()) {
+      throw std::runtime_error("RestCompliance: the restored cache's calls do not match its nodes");
+    }
+    std::vector<Eigen::Index> added(nodes.begin() + static_cast<std::ptrdiff_t>(next),
+                                    nodes.begin() + static_cast<std::ptrdiff_t>(next + count));
+    for (const Eigen::Index node : added) {
+      if (node < 0 || static_cast<std::size_t>(node) >= slot_.size() ||
+          slot_[static_cast<std::size_t>(node)] != -1) {
+        throw std::runtime_error("RestCompliance: the restored cache names a node twice or none");
+      }
+      slot_[static_cast<std::size_t>(node)] = -2;  // as quadratic_form marks them
+    }
+    add_nodes(added);
+    next += static_cast<std::size_t>(count);
+  }
+  if (next != nodes.size()) {
+    throw std::runtime_error("RestCompliance: the restored cache's calls do not match its nodes");
+  }
 }
 
 void RestCompliance::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const {
@@ -72,6 +103,7 @@ void RestCompliance::approximate_solve(const Eigen::Ref<const VecX>& rhs,
 
 void RestCompliance::add_nodes(const std::vector<Eigen::Index>& free_nodes) {
   if (free_nodes.empty()) return;
+  additions_.push_back(static_cast<Eigen::Index>(free_nodes.size()));
   const auto needed = 3 * static_cast<Eigen::Index>(node_.size() + free_nodes.size());
   if (needed > blocks_.rows()) {
     // The side grows by a quarter (the memory by about half): doubling the side would quadruple

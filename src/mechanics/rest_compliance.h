@@ -60,28 +60,28 @@ class RestCompliance {
   Eigen::Index cached_nodes() const { return static_cast<Eigen::Index>(node_.size()); }
 
   // ---- Run state: checkpoint and resume (common/state_archive.h) --------------------------
-  /// Visits the cache (which nodes, in which slots, their blocks): the order it grew in decides
-  /// which of a pair's columns gave its block, so a resumed run keeps it rather than growing it
-  /// again. Only the used part of the blocks is saved (the capacity holds no values). A₀'s
-  /// factor is made again by factorize() and is not part of it.
+  /// Visits the cache's recipe: which nodes, in which order, in which calls of add_nodes. The
+  /// blocks themselves (9 p² doubles, tens of MB rewritten after every frame) are not saved: a
+  /// restore makes them again by the same calls (the same solves with A₀, batch by batch, so
+  /// the same bits), which is also what decides which of a pair's columns gave its block.
+  /// factorize() must have run before a restore.
   template <class Archive>
   void persist_run_state(Archive& archive) {
-    archive(slot_)(node_);
-    MatX used;
-    if constexpr (!Archive::reads)
-      used = blocks_.topLeftCorner(3 * cached_nodes(), 3 * cached_nodes());
-    archive(used);
-    if constexpr (Archive::reads) blocks_ = std::move(used);
+    std::vector<Eigen::Index> nodes = node_;
+    archive(nodes)(additions_);
+    if constexpr (Archive::reads) rebuild(nodes);
   }
   // ---- end of run state --------------------------------------------------------------------
 
  private:
   void add_nodes(const std::vector<Eigen::Index>& free_nodes);
+  void rebuild(const std::vector<Eigen::Index>& nodes);  // the cache of `nodes`, by additions_
 
   SparseCholesky factor_;
-  std::vector<int> slot_;           ///< per free node: its slot in blocks_, −1 if not cached
-  std::vector<Eigen::Index> node_;  ///< per slot: the free node
-  MatX blocks_;                     ///< C by slots, 3 capacity square; the used part 3p × 3p
+  std::vector<int> slot_;                ///< per free node: its slot in blocks_, −1 if not cached
+  std::vector<Eigen::Index> node_;       ///< per slot: the free node
+  MatX blocks_;                          ///< C by slots, 3 capacity square; the used part 3p × 3p
+  std::vector<Eigen::Index> additions_;  ///< how many nodes each call of add_nodes added
   // Workspaces of quadratic_form, kept so that a step allocates nothing once they have grown.
   std::vector<Eigen::Index> fresh_;
   std::vector<Eigen::Index> bundle_begin_;  ///< the first row of each run of rows on the same nodes

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "common/random.h"
+#include "common/state_archive.h"
 #include "mechanics/preconditioned_cg.h"
 #include "mechanics/rest_compliance.h"
 #include "mechanics/tet_body.h"
@@ -105,6 +106,39 @@ TEST(RestCompliance, QuadraticFormEqualsDenseAlgebraAsTheCacheGrows) {
   EXPECT_GT(cached, 0);
   cache.quadratic_form(fours);
   EXPECT_EQ(cache.cached_nodes(), cached);  // nothing new to cache
+}
+
+// A checkpoint holds the cache's nodes and how they were added, not its blocks
+// (rest_compliance.h): a cache restored into a freshly factorised one gives the same bits as the
+// one saved, for rows on old nodes and for rows that then add new ones.
+TEST(RestCompliance, ARestoredCacheGivesTheSameBits) {
+  RandomStream random = RandomStream(8).child("rest_compliance_restore");
+  const TetMesh mesh = test::ball_mesh(3, 3.0);
+  const TetBody body(mesh, test::paper_body_material(),
+                     settings(ComplianceMode::warped, select_core_nodes(mesh, 1.0)));
+  const SparseUpper& a0 = body.system_matrix();
+  RestCompliance saved;
+  saved.factorize(a0);
+  const SparseRowMatrix first = random_rows(8, a0.rows(), 12, random);  // a batch of 64 and more
+  const SparseRowMatrix second = random_rows(3, a0.rows(), 3, random);
+  const SparseRowMatrix third = random_rows(3, a0.rows(), 6, random);
+  saved.quadratic_form(first);
+  EXPECT_GT(saved.cached_nodes(), 64);  // solved in two batches
+  saved.quadratic_form(second);
+  StateWriter out;
+  out(saved);
+  RestCompliance restored;
+  restored.factorize(a0);
+  StateReader in(out.bytes());
+  in(restored);
+  EXPECT_TRUE(in.at_end());
+  const Eigen::Index cached = saved.cached_nodes();
+  EXPECT_EQ(restored.cached_nodes(), cached);
+  for (const SparseRowMatrix* rows : {&second, &first, &third}) {
+    EXPECT_EQ(restored.quadratic_form(*rows), saved.quadratic_form(*rows));
+  }
+  EXPECT_GT(saved.cached_nodes(), cached);  // third added nodes, the same to both
+  EXPECT_EQ(restored.cached_nodes(), saved.cached_nodes());
 }
 
 TEST(PreconditionedCg, SolvesAnSpdSystemToTheTolerance) {
