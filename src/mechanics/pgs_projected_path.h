@@ -6,10 +6,10 @@
 // clamps (λ_c + s d_c < 0). The sums Σ W_c λ_c and Σ W_c d_c are kept over the clamped set,
 // which only shrinks as s does, so a whole path costs one product W d over d's nonzeros and
 // each clamped contact's column of W once, and a point O(m) beyond that, where a fresh δ per
-// point was a pass over W's columns of its nonzero impulses (in the two-cell paper scene
-// compressed to 36 frames, W's products and the subspace steps together fell from 3.4 to 2.1 %
-// of a one-thread run's samples, with the same results). Its δ differs from a fresh product's only
-// by rounding: a point that is to be taken is checked again on its own exact δ.
+// point was a pass over W's columns of its nonzero impulses (the three-cell paper scene's
+// products with W fell from 11.1 to 4.8 % of its samples, the path's own work 1.5 %; docs/
+// performance.md). Its δ differs from a fresh product's only by rounding: a point that is to
+// be taken is checked again on its own exact δ, so the search takes the steps it took before.
 #include <vector>
 
 #include "common/types.h"
