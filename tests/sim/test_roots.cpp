@@ -11,6 +11,9 @@
 
 #include "common/random.h"
 #include "geometry/build_geometry.h"
+#include "mechanics/compliance.h"
+#include "mechanics/lcp_problem.h"
+#include "mechanics/pgs.h"
 #include "mechanics/rotation.h"
 #include "sim/mechanical_model.h"
 #include "sim/root_attachment.h"
@@ -162,6 +165,59 @@ TEST(Roots, OrientationRowsAreTheRateOfTheBodysLocalRotation) {
           << " against " << measured.transpose();
     }
     EXPECT_EQ(clamped, 2);
+  }
+}
+
+// The orientation rows' violation term (root_attachment.cpp): a clamped root whose frame starts
+// turned away from the body's local frame by θ is turned back within one step, to second order
+// in θ, and without that term (the rows' free violation zeroed) the offset stays where it was.
+// One step of the root's rows alone (the body and that filopodium), at rest otherwise.
+TEST(Roots, AFrameTurnedOffTheBodyIsTurnedBackInOneStep) {
+  const Scene scene = test::validation_scene("roots_under_tip_forces.toml");
+  const Geometry g = build_geometry(scene);
+  std::size_t f = 0;
+  while (g.filopodia[f].root != RootKind::clamped || g.filopodia[f].cell != 1) ++f;
+  const double theta = 0.01;
+  for (const bool with_violation : {true, false}) {
+    MechanicalModel model(scene, g);
+    TetBody& body = model.body(0);
+    BeamChain& chain = model.chain(static_cast<int>(f));
+    // The whole filopodium turned rigidly about its first node: unstrained, its root frame off.
+    const Quat turn(Eigen::AngleAxisd(theta, Vec3(1, -2, 0.5).normalized()));
+    Mat3X x = chain.positions();
+    std::vector<Quat> q = chain.rotations();
+    for (Eigen::Index i = 0; i < x.cols(); ++i) {
+      x.col(i) = x.col(0) + turn * (x.col(i) - x.col(0));
+      q[static_cast<std::size_t>(i)] = turn * q[static_cast<std::size_t>(i)];
+    }
+    chain.set_state(x, q, Matrix6X::Zero(6, x.cols()));
+    const RootAttachment root(g.cells[0], g.filopodia[f], 0, 1);
+    ASSERT_NEAR(root.orientation_error_rad(body, chain), theta, 1e-12);
+    ASSERT_EQ(body.free_motion(), StepStatus::ok);
+    ASSERT_EQ(chain.free_motion(), StepStatus::ok);
+    std::vector<ConstraintRow> rows;
+    root.append_rows(body, chain, 0, rows);
+    ASSERT_EQ(rows.size(), 6u);
+    if (!with_violation) {
+      for (std::size_t k = 3; k < 6; ++k) rows[k].free_violation = 0;
+    }
+    std::vector<Component*> components{&body, &chain};
+    const Compliance compliance(rows, components, scene.info.time_step_s);
+    const LcpProblem problem = make_lcp_problem(rows, compliance.matrix());
+    PgsSettings settings;
+    settings.contact_distance_um = scene.solver.contact_distance_um;
+    VecX lambda = VecX::Zero(static_cast<Eigen::Index>(rows.size()));
+    ASSERT_EQ(solve_pgs(problem, settings, lambda).outcome, PgsOutcome::converged);
+    compliance.apply_correction(lambda, components);
+    const double after = root.orientation_error_rad(body, chain);
+    std::printf("frame off the body by %.3g rad, after one step %s: %.3g rad\n", theta,
+                with_violation ? "with the violation term" : "without it", after);
+    if (with_violation) {
+      EXPECT_LT(after, theta * theta);
+    } else {
+      EXPECT_GT(after, 0.9 * theta);
+    }
+    EXPECT_LT(root.position_error_um(body, chain), 1e-6);
   }
 }
 
