@@ -1,7 +1,7 @@
 // Roots under tip forces (scenes/validation/roots_under_tip_forces.toml): each filopodium's
 // first node stays on its barycentric root point, and a clamped root's frame turns with the
-// body's local rotation, audited from the positions of every step; and the orientation rows'
-// body entries against a finite difference of that rotation.
+// body's local rotation, audited from the positions of every step; the orientation rows'
+// body entries against a finite difference of that rotation; and their violation term.
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
