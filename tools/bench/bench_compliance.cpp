@@ -73,6 +73,13 @@ int main() {
   std::printf("Ratios of CPU time to one sparse product y = A x (1 TBB thread)\n");
   std::printf("%7s %8s %6s %9s | %11s %11s\n", "nodes", "contacts", "rows", "SpMV[ms]",
               "compliance", "correction");
+  // The contacts' surface nodes by distance to one of them: c contacts take the c / 2 nearest.
+  std::vector<std::pair<double, Eigen::Index>> by_distance;
+  for (const Eigen::Index n : surface) {
+    by_distance.emplace_back(
+        (mesh.rest_positions.col(n) - mesh.rest_positions.col(surface[5])).norm(), n);
+  }
+  std::sort(by_distance.begin(), by_distance.end());
   // Roots alone (the steps before the bodies touch), with some contacts, and a body–body patch.
   for (const int contacts : {0, 100, 340}) {
     std::vector<Eigen::Triplet<double>> t;
@@ -84,13 +91,6 @@ int main() {
       for (int k = 0; k < 3; ++k) add_row(body, tet, random, t, rows);
       for (int k = 0; k < 3; ++k) add_row(body, patch, random, t, rows);
     }
-    // The contacts' surface nodes: the contacts / 2 nearest to one surface node.
-    std::vector<std::pair<double, Eigen::Index>> by_distance;
-    for (const Eigen::Index n : surface) {
-      by_distance.emplace_back(
-          (mesh.rest_positions.col(n) - mesh.rest_positions.col(surface[5])).norm(), n);
-    }
-    std::sort(by_distance.begin(), by_distance.end());
     for (int c = 0; c < contacts; ++c) {
       const Eigen::Index at = by_distance[static_cast<std::size_t>(c / 2)].second;
       add_row(body, nearest_free(body, mesh.rest_positions, at, 3), random, t, rows);
