@@ -30,6 +30,20 @@ LcpProblem make_lcp_problem(std::span<const ConstraintRow> rows,
 
 namespace {
 
+// add(i, W_ij λ_j) for each stored entry of the columns whose λ_j is not zero, column by
+// column.
+template <class Add>
+void for_each_term(const Eigen::SparseMatrix<double>& w, const Eigen::Ref<const VecX>& impulse,
+                   Add&& add) {
+  for (Eigen::Index j = 0; j < w.outerSize(); ++j) {
+    const double lambda = impulse[j];
+    if (lambda == 0.0) continue;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(w, j); it; ++it) {
+      add(it.row(), it.value() * lambda);
+    }
+  }
+}
+
 // δ = q + Wλ, and (when `terms` is given) Σ_j |W_ij λ_j| per row, in one pass over the columns
 // of W whose λ_j is not zero: a column with λ_j = 0 adds exact zeros, so skipping it changes no
 // bit, and in the subspace steps' trial points most contacts are released. A row's two sums
@@ -40,27 +54,16 @@ void product_pass(const LcpProblem& problem, const Eigen::Ref<const VecX>& impul
   const Eigen::SparseMatrix<double>& w = problem.compliance;
   if (terms == nullptr) {
     violation = VecX::Zero(problem.size());  // Wλ first, then q: the sum as Eigen forms it
-    for (Eigen::Index j = 0; j < w.outerSize(); ++j) {
-      const double lambda = impulse[j];
-      if (lambda == 0.0) continue;
-      for (Eigen::SparseMatrix<double>::InnerIterator it(w, j); it; ++it) {
-        violation[it.row()] += it.value() * lambda;
-      }
-    }
+    for_each_term(w, impulse, [&](Eigen::Index row, double term) { violation[row] += term; });
     violation = problem.free_violation + violation;
     return;
   }
   Eigen::Matrix2Xd sums(2, problem.size());  // per row: Σ W_ij λ_j, |q_i| + Σ |W_ij λ_j|
   sums.row(0).setZero();
   sums.row(1) = problem.free_violation.cwiseAbs().transpose();
-  for (Eigen::Index j = 0; j < w.outerSize(); ++j) {
-    const double lambda = impulse[j];
-    if (lambda == 0.0) continue;
-    for (Eigen::SparseMatrix<double>::InnerIterator it(w, j); it; ++it) {
-      const double term = it.value() * lambda;
-      sums.col(it.row()) += Eigen::Vector2d(term, std::abs(term));
-    }
-  }
+  for_each_term(w, impulse, [&](Eigen::Index row, double term) {
+    sums.col(row) += Eigen::Vector2d(term, std::abs(term));
+  });
   violation = problem.free_violation + sums.row(0).transpose();
   *terms = sums.row(1).transpose();
 }

@@ -259,9 +259,9 @@ SubspaceStep subspace_step(const LcpProblem& problem, double threshold_um, int b
     bool released_many = false;
     if (direct && 0.5 > t) {
       ProjectedPath path(problem, impulse, violation, direction);
+      VecX candidate, delta;  // reused from point to point
       for (double s = 0.5; s > t && step.cg_iterations < budget; s *= 0.5) {
         ++step.cg_iterations;
-        VecX candidate, delta;
         path.at(s, candidate, delta);
         // Most points raise f (the test below, on the path's δ); the one that does not is
         // taken only if it passes again on its own exact δ.
