@@ -41,8 +41,13 @@ std::string serialized_box() {
   return serialized(box);
 }
 
+// One file per test: CTest runs the tests of this file as parallel processes, which wrote and
+// read one shared file (a test then read another's bytes).
 std::string write(const std::string& bytes) {
-  const auto path = std::filesystem::temp_directory_path() / "filosim-damaged.bullet";
+  const auto path =
+      std::filesystem::temp_directory_path() /
+      ("filosim-damaged-" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".bullet");
   std::ofstream(path, std::ios::binary) << bytes;
   return path.string();
 }
