@@ -97,26 +97,6 @@ void TetBlockPattern::assemble(const std::vector<TetRestData>& rest,
       });
 }
 
-void TetBlockPattern::multiply(const std::vector<Mat3>& blocks, const VecX& v, VecX& y) const {
-  assert(v.size() == 3 * node_count() && blocks.size() == column_.size());
-  y.resize(v.size());
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, node_count()),
-                    [&](const tbb::blocked_range<Eigen::Index>& range) {
-                      for (Eigen::Index i = range.begin(); i != range.end(); ++i) {
-                        y.segment<3>(3 * i) = multiply_row(blocks, v, i);
-                      }
-                    });
-}
-
-Vec3 TetBlockPattern::multiply_row(const std::vector<Mat3>& blocks, const VecX& v,
-                                   Eigen::Index i) const {
-  Vec3 sum = Vec3::Zero();
-  for (int k = row_begin(i); k < row_begin(i + 1); ++k) {
-    sum += blocks[static_cast<size_t>(k)] * v.segment<3>(3 * column(k));
-  }
-  return sum;
-}
-
 Eigen::SparseMatrix<double> TetBlockPattern::to_sparse(const std::vector<Mat3>& blocks) const {
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(9 * blocks.size());

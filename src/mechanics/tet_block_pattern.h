@@ -28,12 +28,6 @@ class TetBlockPattern {
   void assemble(const std::vector<TetRestData>& rest, const std::vector<Mat34>& rotated_gradients,
                 const LameParameters& lame, std::vector<Mat3>& blocks) const;
 
-  /// y = K v for the 3n-vector v, K given by its blocks.
-  void multiply(const std::vector<Mat3>& blocks, const VecX& v, VecX& y) const;
-  /// Node row i of K v alone, with the same bits as multiply()'s (the core reactions need a
-  /// handful of rows, not the whole product).
-  Vec3 multiply_row(const std::vector<Mat3>& blocks, const VecX& v, Eigen::Index i) const;
-
   /// K as a 3n×3n sparse matrix (both triangles), for tests and reports.
   Eigen::SparseMatrix<double> to_sparse(const std::vector<Mat3>& blocks) const;
 

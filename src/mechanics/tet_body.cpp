@@ -224,8 +224,10 @@ void TetBody::warped_precondition(const VecX& r, VecX& out) const {
   rotate_free(out, /*transpose=*/false);
 }
 
-StepStatus TetBody::solve_free_motion(const VecX& b_free, VecX& dv_free) {
+StepStatus TetBody::solve_free_motion(const VecX& b_free, double alpha, double beta,
+                                      VecX& dv_free) {
   const auto factor_and_solve = [&]() {
+    if (!assemble_system(alpha, beta)) return StepStatus::not_finite;
     const CholeskyStatus factor_status = cholesky_.factorize(system_.matrix());
     if (factor_status == CholeskyStatus::not_finite) return StepStatus::not_finite;
     if (factor_status != CholeskyStatus::ok) return StepStatus::not_positive_definite;
@@ -245,16 +247,20 @@ StepStatus TetBody::solve_free_motion(const VecX& b_free, VecX& dv_free) {
   // so the constraints still hold for the correction applied. The start: the last two steps' Δv
   // extrapolated linearly (Δv changes smoothly from step to step; measured on
   // scenes/validation/accuracy_two_cells.toml at 1e-5: 2.85 iterations per body and step
-  // against 3.10 from the last Δv alone).
-  const SparseUpper& a = system_.matrix();
+  // against 3.10 from the last Δv alone). A is applied element by element, never assembled
+  // (stiffness_times): the 4–5 products a step takes cost less than forming K's blocks did.
   dv_free = last_free_velocity_change_;
   if (earlier_free_velocity_change_.size() == dv_free.size()) {
     dv_free = 2.0 * last_free_velocity_change_ - earlier_free_velocity_change_;
   }
-  const PcgResult pcg =
-      solve_pcg([&](const VecX& v, VecX& out) { out = a.selfadjointView<Eigen::Upper>() * v; },
-                [&](const VecX& r, VecX& out) { warped_precondition(r, out); }, b_free, dv_free,
-                free_motion_tolerance_, free_motion_max_iterations);
+  const PcgResult pcg = solve_pcg(
+      [&](const VecX& v, VecX& out) {
+        product_in_.setZero(3 * node_count());
+        set_free_part(v, product_in_);
+        out = free_part(system_times(product_in_, alpha, beta));
+      },
+      [&](const VecX& r, VecX& out) { warped_precondition(r, out); }, b_free, dv_free,
+      free_motion_tolerance_, free_motion_max_iterations);
   last_iterations_ = pcg.iterations;
   if (!pcg.converged) {
     const StepStatus direct = factor_and_solve();
@@ -287,7 +293,7 @@ Mat34 TetBody::element_positions(const Mat3X& x, size_t e) const {
   return xe;
 }
 
-VecX TetBody::gather_forces(const ElementState& state) const {
+VecX TetBody::gather(const std::vector<Mat34>& per_tet) const {
   // Gathered per node in tetrahedron order, so the sum does not depend on the thread count.
   VecX forces(3 * mesh_.node_count());
   tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, mesh_.node_count()),
@@ -297,7 +303,7 @@ VecX TetBody::gather_forces(const ElementState& state) const {
                         for (int k = incidence_begin_[static_cast<size_t>(i)];
                              k < incidence_begin_[static_cast<size_t>(i) + 1]; ++k) {
                           const int code = incidences_[static_cast<size_t>(k)];
-                          sum += state.forces[static_cast<size_t>(code / 4)].col(code % 4);
+                          sum += per_tet[static_cast<size_t>(code / 4)].col(code % 4);
                         }
                         forces.segment<3>(3 * i) = sum;
                       }
@@ -314,8 +320,46 @@ VecX TetBody::mass_times(const VecX& v) const {
 
 VecX TetBody::system_times(const VecX& dv, double alpha, double beta) const {
   VecX k_dv;
-  pattern_.multiply(blocks_, dv, k_dv);
+  stiffness_times(dv, k_dv);
   return beta * k_dv + alpha * mass_times(dv);
+}
+
+Mat34 TetBody::element_product(const VecX& v, size_t e) const {
+  Mat34 ve;
+  for (int a = 0; a < 4; ++a) {
+    ve.col(a) = v.segment<3>(3 * mesh_.tets(a, static_cast<Eigen::Index>(e)));
+  }
+  return tet_stiffness_product(state_.rotated_gradients[e], rest_[e].volume_um3, lame_, ve);
+}
+
+void TetBody::stiffness_times(const VecX& v, VecX& out) const {
+  element_products_.resize(rest_.size());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, rest_.size()),
+                    [&](const tbb::blocked_range<size_t>& range) {
+                      for (size_t e = range.begin(); e != range.end(); ++e) {
+                        element_products_[e] = element_product(v, e);
+                      }
+                    });
+  out = gather(element_products_);
+}
+
+Vec3 TetBody::stiffness_row(const VecX& v, Eigen::Index i) const {
+  Vec3 sum = Vec3::Zero();
+  for (int k = incidence_begin_[static_cast<size_t>(i)];
+       k < incidence_begin_[static_cast<size_t>(i) + 1]; ++k) {
+    const int code = incidences_[static_cast<size_t>(k)];
+    sum += element_product(v, static_cast<size_t>(code / 4)).col(code % 4);
+  }
+  return sum;
+}
+
+bool TetBody::assemble_system(double alpha, double beta) {
+  pattern_.assemble(rest_, state_.rotated_gradients, lame_, blocks_);
+  system_.fill(blocks_, masses_, alpha, beta);
+  for (Eigen::Index k = 0; k < system_.matrix().nonZeros(); ++k) {
+    if (!std::isfinite(system_.matrix().valuePtr()[k])) return false;
+  }
+  return true;
 }
 
 VecX TetBody::free_part(const VecX& full) const {
@@ -342,23 +386,18 @@ StepStatus TetBody::free_motion() {
     return StepStatus::not_finite;
   }
   update_element_state();
-  pattern_.assemble(rest_, state_.rotated_gradients, lame_, blocks_);
   if (compliance_mode_ == ComplianceMode::warped) {
     if (h != rest_step_s_) factorize_rest_system(h);
     update_node_rotations();
   }
   const double alpha = 1.0 + h * rayleigh_mass_per_s_;
   const double beta = h * rayleigh_stiffness_s_ + h * h;
-  system_.fill(blocks_, masses_, alpha, beta);
-  for (Eigen::Index k = 0; k < system_.matrix().nonZeros(); ++k) {
-    if (!std::isfinite(system_.matrix().valuePtr()[k])) return StepStatus::not_finite;
-  }
 
   // b = h (f_ext + f_el − D v − h K v), D v + h K v = r_M M v + (r_K + h) K v.
   const VecX v = flat(velocities_);
   VecX kv;
-  pattern_.multiply(blocks_, v, kv);
-  const VecX b = h * (flat(external_forces_) + gather_forces(state_) -
+  stiffness_times(v, kv);
+  const VecX b = h * (flat(external_forces_) + gather(state_.forces) -
                       rayleigh_mass_per_s_ * mass_times(v) - (rayleigh_stiffness_s_ + h) * kv);
 
   // The core's velocity change is prescribed; its columns of A move to the right-hand side.
@@ -372,7 +411,7 @@ StepStatus TetBody::free_motion() {
   const VecX b_free = free_part(b - system_times(dv, alpha, beta));
   if (!b_free.allFinite()) return StepStatus::not_finite;
   VecX dv_free;
-  const StepStatus solved = solve_free_motion(b_free, dv_free);
+  const StepStatus solved = solve_free_motion(b_free, alpha, beta, dv_free);
   if (solved != StepStatus::ok) return solved;
   if (!dv_free.allFinite()) return StepStatus::not_finite;
   set_free_part(dv_free, dv);
@@ -382,8 +421,7 @@ StepStatus TetBody::free_motion() {
   for (size_t c = 0; c < core_nodes_.size(); ++c) {
     const Eigen::Index i = core_nodes_[c];
     core_reaction_impulses_.segment<3>(3 * static_cast<Eigen::Index>(c)) =
-        (beta * pattern_.multiply_row(blocks_, dv, i) +
-         alpha * (masses_[i] * dv.segment<3>(3 * i))) -
+        (beta * stiffness_row(dv, i) + alpha * (masses_[i] * dv.segment<3>(3 * i))) -
         b.segment<3>(3 * i);
   }
 
@@ -437,7 +475,7 @@ void TetBody::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) {
   // driver supplies A_cf Δv_f = β K_cf Δv_f, the mass being diagonal.
   for (size_t c = 0; c < core_nodes_.size(); ++c) {
     core_reaction_impulses_.segment<3>(3 * static_cast<Eigen::Index>(c)) +=
-        last_beta_ * pattern_.multiply_row(blocks_, dv, core_nodes_[c]);
+        last_beta_ * stiffness_row(dv, core_nodes_[c]);
   }
 }
 
@@ -501,7 +539,7 @@ Mat3X TetBody::core_reaction_forces() const {
 Mat3X TetBody::elastic_forces() const {
   ElementState state;
   evaluate_elements(positions_, state);
-  const VecX forces = gather_forces(state);
+  const VecX forces = gather(state.forces);
   return Eigen::Map<const Mat3X>(forces.data(), 3, node_count());
 }
 

@@ -117,8 +117,9 @@ class TetBody final : public Component {
   Mat3X elastic_forces() const;
   /// K = Σ R K_e Rᵀ at the current positions, 3n×3n [pN/µm] (for tests and reports).
   Eigen::SparseMatrix<double> stiffness_matrix() const;
-  /// A over the free DoFs (upper triangle) as last assembled by free_motion() (the rest
-  /// system A₀ after construction in the warped mode).
+  /// A over the free DoFs (upper triangle) as last assembled for a factorisation: every
+  /// free_motion() in the exact mode; in the warped mode the rest system A₀ (the free motion
+  /// applies A without assembling it) unless a conjugate-gradient fallback factorised A.
   const SparseUpper& system_matrix() const { return system_.matrix(); }
   /// The last factorisation of A (every step in the exact mode, only on a conjugate-gradient
   /// fallback in the warped mode).
@@ -157,10 +158,17 @@ class TetBody final : public Component {
   };
   void evaluate_elements(const Mat3X& x, ElementState& state) const;
   Mat34 element_positions(const Mat3X& x, size_t e) const;
-  VecX gather_forces(const ElementState& state) const;
+  VecX gather(const std::vector<Mat34>& per_tet) const;  // per node, in tetrahedron order
   VecX mass_times(const VecX& v) const;
   VecX system_times(const VecX& dv, double alpha, double beta) const;  // (α M + β K) Δv, 3n
-  VecX free_part(const VecX& full) const;                              // 3n -> dof_count()
+  // K v (3n) at state_'s rotations, element by element (tet_stiffness_product) and gathered
+  // per node, without assembling K; stiffness_row: node i's three entries alone, the same bits.
+  void stiffness_times(const VecX& v, VecX& out) const;
+  Vec3 stiffness_row(const VecX& v, Eigen::Index i) const;
+  Mat34 element_product(const VecX& v, size_t e) const;  // tetrahedron e's (R K_e Rᵀ) v_e
+  // blocks_ and system_ = α M + β K at state_ (for a factorisation); false if not finite.
+  bool assemble_system(double alpha, double beta);
+  VecX free_part(const VecX& full) const;  // 3n -> dof_count()
   // The floor scale and slowest mode (tet_slowest_mode.h), from the physical masses and the
   // floored masses_, which it scales.
   void lower_mass_floor(const VecX& physical, double min_damping_ratio);
@@ -171,7 +179,7 @@ class TetBody final : public Component {
   // warped: the free motion's preconditioner, out ≈ Ã⁻¹ r through the rest factor in float.
   void warped_precondition(const VecX& r, VecX& out) const;
   void rotate_free(Eigen::Ref<MatX> v, bool transpose) const;  // v ← R v or Rᵀ v
-  StepStatus solve_free_motion(const VecX& b_free, VecX& dv_free);
+  StepStatus solve_free_motion(const VecX& b_free, double alpha, double beta, VecX& dv_free);
   void set_free_part(const VecX& free, VecX& full) const;  // dof_count() -> 3n, core untouched
 
   TetMesh mesh_;
@@ -206,7 +214,9 @@ class TetBody final : public Component {
   void update_element_state() const;
   mutable ElementState state_;
   mutable bool state_current_ = false;
-  std::vector<Mat3> blocks_;  // K at those positions
+  std::vector<Mat3> blocks_;  // K at those positions, when a factorisation needed it assembled
+  mutable std::vector<Mat34> element_products_;  // stiffness_times()'s per tetrahedron
+  VecX product_in_;                              // the free motion's products, 3n
 
   ComplianceMode compliance_mode_;
   std::vector<Mat3> rest_blocks_;            // warped: K₀, for A₀ of another time step

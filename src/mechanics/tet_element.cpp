@@ -53,6 +53,14 @@ Mat3 tet_stiffness_block(const Mat34& rotated_gradients, double volume_um3,
                        lame.mu_pa * outer.trace() * Mat3::Identity());
 }
 
+Mat34 tet_stiffness_product(const Mat34& rotated_gradients, double volume_um3,
+                            const LameParameters& lame, const Mat34& v) {
+  const Mat3 h = v * rotated_gradients.transpose();
+  Mat3 stress = lame.mu_pa * (h + h.transpose());
+  stress.diagonal().array() += lame.lambda_pa * h.trace();
+  return (volume_um3 * stress) * rotated_gradients;
+}
+
 namespace {
 
 Mat12 stiffness_from_gradients(const Mat34& gradients, double volume_um3,

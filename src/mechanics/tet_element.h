@@ -37,6 +37,13 @@ Mat12 tet_rest_stiffness(const TetRestData& rest, const LameParameters& lame);
 Mat3 tet_stiffness_block(const Mat34& rotated_gradients, double volume_um3,
                          const LameParameters& lame, int a, int b);
 
+/// (R K_e Rᵀ) v for node vectors v (3×4), the blocks of tet_stiffness_block applied without
+/// forming them: with H = Σ_b v_b G_bᵀ, column a is V σ G_a, σ = λ tr(H) I + μ (H + Hᵀ) (the
+/// small-strain stress of the displacement gradient H in world axes). About 90 multiply-adds
+/// against 144 for the 12×12 product and 300 to form the blocks [pN/µm · v].
+Mat34 tet_stiffness_product(const Mat34& rotated_gradients, double volume_um3,
+                            const LameParameters& lame, const Mat34& v);
+
 /// F = D_s D_m⁻¹ for node positions x (3×4) [µm].
 Mat3 tet_deformation_gradient(const TetRestData& rest, const Mat34& x);
 

@@ -109,6 +109,23 @@ TEST(TetElement, RestStiffnessEqualsTheVoigtForm) {
   }
 }
 
+// The product without the blocks (what the warped free motion applies) against the 12×12
+// tangent the blocks assemble, on deformed, flattened, inverted and sliver elements.
+TEST(TetElement, StiffnessProductEqualsTheAssembledTangentTimesTheVector) {
+  RandomStream random = RandomStream(4).child("stiffness_product");
+  for (const test::TetSample& s : test::tet_samples()) {
+    const Mat3 r = polar_rotation(tet_deformation_gradient(s.rest, s.x)).rotation;
+    const Mat34 gradients = r * s.rest.shape_gradients;
+    Mat34 v;
+    for (Eigen::Index i = 0; i < v.size(); ++i) v.data()[i] = random.normal();
+    const Vec12 expected = tet_stiffness(s.rest, kPaperBody, s.x) * flatten(v);
+    const Vec12 product =
+        flatten(tet_stiffness_product(gradients, s.rest.volume_um3, kPaperBody, v));
+    EXPECT_LT((product - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff())
+        << s.kind;
+  }
+}
+
 TEST(TetElement, AssembledTangentEqualsConsistentAtRestAndUnderRotations) {
   RandomStream random = RandomStream(4).child("rotations");
   for (int s = 0; s < 10; ++s) {
