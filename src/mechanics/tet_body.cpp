@@ -121,6 +121,14 @@ TetBody::TetBody(TetMesh mesh, const Material& material, const TetBodySettings& 
   free_node_count_ = mesh_.node_count() - static_cast<Eigen::Index>(core_nodes_.size());
 
   node_incidences(mesh_.tets, mesh_.node_count(), incidence_begin_, incidences_);
+  for (Eigen::Index e = 0; e < mesh_.tet_count(); ++e) {
+    for (int a = 0; a < 4; ++a) {
+      if (free_index_[static_cast<size_t>(mesh_.tets(a, e))] < 0) {
+        core_tets_.push_back(static_cast<int>(e));
+        break;
+      }
+    }
+  }
 
   positions_ = mesh_.rest_positions;
   velocities_ = Mat3X::Zero(3, mesh_.node_count());
@@ -318,9 +326,10 @@ VecX TetBody::mass_times(const VecX& v) const {
   return out;
 }
 
-VecX TetBody::system_times(const VecX& dv, double alpha, double beta) const {
+VecX TetBody::system_times(const VecX& dv, double alpha, double beta,
+                           std::span<const int> tets) const {
   VecX k_dv;
-  stiffness_times(dv, k_dv);
+  stiffness_times(dv, k_dv, tets);
   return beta * k_dv + alpha * mass_times(dv);
 }
 
@@ -332,15 +341,23 @@ Mat34 TetBody::element_product(const VecX& v, size_t e) const {
   return tet_stiffness_product(state_.rotated_gradients[e], rest_[e].volume_um3, lame_, ve);
 }
 
-void TetBody::stiffness_times(const VecX& v, VecX& out) const {
-  element_products_.resize(rest_.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, rest_.size()),
-                    [&](const tbb::blocked_range<size_t>& range) {
-                      for (size_t e = range.begin(); e != range.end(); ++e) {
-                        element_products_[e] = element_product(v, e);
-                      }
-                    });
-  out = gather(element_products_);
+void TetBody::stiffness_times(const VecX& v, VecX& out, std::span<const int> tets) const {
+  // Added into the nodes in tetrahedron order, one body on one thread: each node's sum then
+  // has stiffness_row's terms in its order (the same bits, any thread count), without a
+  // buffer of the elements' products to gather from (0.75 of that time on the paper bodies;
+  // the bodies' free motions run side by side, so a body needs no threads of its own).
+  out.setZero(v.size());
+  const auto each = [&](size_t e) {
+    const Mat34 product = element_product(v, e);
+    for (int a = 0; a < 4; ++a) {
+      out.segment<3>(3 * mesh_.tets(a, static_cast<Eigen::Index>(e))) += product.col(a);
+    }
+  };
+  if (tets.empty()) {
+    for (size_t e = 0; e < rest_.size(); ++e) each(e);
+  } else {
+    for (const int e : tets) each(static_cast<size_t>(e));
+  }
 }
 
 Vec3 TetBody::stiffness_row(const VecX& v, Eigen::Index i) const {
@@ -408,7 +425,7 @@ StepStatus TetBody::free_motion() {
         (core_targets_.col(static_cast<Eigen::Index>(c)) - positions_.col(i)) / h -
         v.segment<3>(3 * i);
   }
-  const VecX b_free = free_part(b - system_times(dv, alpha, beta));
+  const VecX b_free = free_part(b - system_times(dv, alpha, beta, core_tets_));
   if (!b_free.allFinite()) return StepStatus::not_finite;
   VecX dv_free;
   const StepStatus solved = solve_free_motion(b_free, alpha, beta, dv_free);

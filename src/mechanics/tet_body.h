@@ -24,6 +24,7 @@
 //   converged in free_motion_max_iterations, A is factorised and solved directly;
 //   last_free_motion_factorized() says so.
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "geometry/tet_mesh.h"
@@ -160,10 +161,13 @@ class TetBody final : public Component {
   Mat34 element_positions(const Mat3X& x, size_t e) const;
   VecX gather(const std::vector<Mat34>& per_tet) const;  // per node, in tetrahedron order
   VecX mass_times(const VecX& v) const;
-  VecX system_times(const VecX& dv, double alpha, double beta) const;  // (α M + β K) Δv, 3n
-  // K v (3n) at state_'s rotations, element by element (tet_stiffness_product) and gathered
-  // per node, without assembling K; stiffness_row: node i's three entries alone, the same bits.
-  void stiffness_times(const VecX& v, VecX& out) const;
+  // (α M + β K) Δv, 3n; K over `tets` alone (ascending), or all of them if empty.
+  VecX system_times(const VecX& dv, double alpha, double beta,
+                    std::span<const int> tets = {}) const;
+  // K v (3n) at state_'s rotations, element by element (tet_stiffness_product), without
+  // assembling K; over `tets` alone (ascending: a v that vanishes outside them), or all if
+  // empty. stiffness_row: node i's three entries alone, the same bits as the full product's.
+  void stiffness_times(const VecX& v, VecX& out, std::span<const int> tets = {}) const;
   Vec3 stiffness_row(const VecX& v, Eigen::Index i) const;
   Mat34 element_product(const VecX& v, size_t e) const;  // tetrahedron e's (R K_e Rᵀ) v_e
   // blocks_ and system_ = α M + β K at state_ (for a factorisation); false if not finite.
@@ -214,9 +218,9 @@ class TetBody final : public Component {
   void update_element_state() const;
   mutable ElementState state_;
   mutable bool state_current_ = false;
-  std::vector<Mat3> blocks_;  // K at those positions, when a factorisation needed it assembled
-  mutable std::vector<Mat34> element_products_;  // stiffness_times()'s per tetrahedron
-  VecX product_in_;                              // the free motion's products, 3n
+  std::vector<Mat3> blocks_;    // K at those positions, when a factorisation needed it assembled
+  std::vector<int> core_tets_;  // the tetrahedra with a core node, ascending
+  VecX product_in_;             // the free motion's products, 3n
 
   ComplianceMode compliance_mode_;
   std::vector<Mat3> rest_blocks_;            // warped: K₀, for A₀ of another time step
