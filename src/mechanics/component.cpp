@@ -1,8 +1,10 @@
 #include "mechanics/component.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
+
+#include <algorithm>
+#include <atomic>
 
 namespace filosim {
 
@@ -16,12 +18,27 @@ const char* to_string(StepStatus s) {
 }
 
 void for_each_component(std::size_t count, const std::function<void(std::size_t)>& task) {
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, count, 1),
-      [&](const tbb::blocked_range<std::size_t>& range) {
-        for (std::size_t i = range.begin(); i != range.end(); ++i) task(i);
-      },
-      tbb::simple_partitioner{});
+  // Each worker, the caller among them, takes the next index until none is left: the heavy
+  // first indices (the bodies) start at once on different threads, and whoever finishes first
+  // takes the rest. A thread out of indices helps the others' own parallel loops.
+  std::atomic<std::size_t> next{0};
+  const auto take = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < count;) task(i);
+  };
+  const auto helpers =
+      std::min<std::size_t>(static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()),
+                            count) -
+      (count > 0 ? 1 : 0);
+  tbb::task_group group;
+  for (std::size_t h = 0; h < helpers; ++h) group.run(take);
+  try {
+    take();
+  } catch (...) {
+    next = count;  // the helpers stop after their current index
+    group.wait();
+    throw;
+  }
+  group.wait();
 }
 
 MatX Component::compliance(const SparseRowMatrix& rows) const {

@@ -38,9 +38,10 @@ enum class StepStatus {
 
 const char* to_string(StepStatus s);
 
-/// Runs task(i) for every i < count in parallel, each index a oneTBB task of its own: in a
-/// component list the bodies are adjacent and far heavier than the chains, and the default
-/// partitioner would hand both bodies to one thread.
+/// Runs task(i) for every i < count in parallel, the threads taking the indices in increasing
+/// order as they become free: a component list starts with the bodies, far heavier than the
+/// chains, so they start first and on different threads (a partitioner's halves of the range
+/// would hand both bodies to one thread). A task's exception is rethrown after the others end.
 void for_each_component(std::size_t count, const std::function<void(std::size_t)>& task);
 
 class Component {

@@ -5,8 +5,6 @@
 #include <map>
 #include <optional>
 
-#include <tbb/task_group.h>
-
 #include "collision/contact_set.h"
 #include "collision/scene_proximity.h"
 #include "common/error.h"
@@ -33,7 +31,6 @@ struct Simulation::Impl {
 
   StepTime time() const;  // of the step last taken (or being taken)
   void drive();
-  void free_motion();
   void hand_positions_to_detection();
   void hold_beside_free_motion();
   void measure_contacts();
@@ -118,19 +115,6 @@ void Simulation::Impl::drive() {
   for (int f = 0; f < model.chain_count(); ++f) {
     model.chain(f).set_tip_force(
         tip_forces[static_cast<std::size_t>(f)].force_during_frame(t.frame_started_in()));
-  }
-}
-
-void Simulation::Impl::free_motion() {
-  const auto components = model.components();
-  std::vector<StepStatus> status(components.size(), StepStatus::ok);
-  for_each_component(components.size(),
-                     [&](std::size_t i) { status[i] = components[i]->free_motion(); });
-  for (std::size_t i = 0; i < status.size(); ++i) {
-    if (status[i] != StepStatus::ok) {
-      throw NumericalError("step " + std::to_string(step) + ", free motion of " +
-                           index.name(static_cast<int>(i)) + ": " + to_string(status[i]));
-    }
   }
 }
 
@@ -279,29 +263,36 @@ std::string Simulation::Impl::cells_of(const std::vector<int>& components) const
 }
 
 // The pairs at the step's start are found beside the free motion: the proximity layer works on
-// its own copy of the start positions, so the two share no state, and the second core has work
-// while a body's free motion runs alone. Its time is its own (detection).
+// its own copy of the start positions, so the two share no state. It is one more task among
+// the components', after the bodies (the longest) and before the chains, so that the thread
+// that finishes its body first takes it. Its time is its own (detection); the dynamics' is the
+// wall time of all of them.
 void Simulation::Impl::hold_beside_free_motion() {
+  const auto components = model.components();
+  const std::size_t bodies = static_cast<std::size_t>(model.body_count());
+  const std::size_t hold = contact_set ? 1 : 0;
+  if (contact_set) hand_positions_to_detection();
+  std::vector<StepStatus> status(components.size(), StepStatus::ok);
   double hold_ms = 0.0;
-  tbb::task_group beside;
-  if (contact_set) {
-    hand_positions_to_detection();
-    beside.run([this, &hold_ms] {
+  Stopwatch clock;
+  for_each_component(components.size() + hold, [&](std::size_t task) {
+    if (hold == 1 && task == bodies) {
       Stopwatch own;
       contact_set->hold();
       hold_ms = 1e3 * own.seconds();
-    });
-  }
-  Stopwatch clock;
-  try {
-    free_motion();
-  } catch (...) {
-    beside.wait();
-    throw;
-  }
+      return;
+    }
+    const std::size_t i = task < bodies || hold == 0 ? task : task - 1;
+    status[i] = components[i]->free_motion();
+  });
   record.ms_dynamics = 1e3 * clock.seconds();
-  beside.wait();
   record.ms_detection = hold_ms;
+  for (std::size_t i = 0; i < status.size(); ++i) {
+    if (status[i] != StepStatus::ok) {
+      throw NumericalError("step " + std::to_string(step) + ", free motion of " +
+                           index.name(static_cast<int>(i)) + ": " + to_string(status[i]));
+    }
+  }
 }
 
 // A lightened filopodium's contacts are the pairs held at the step's start, within the alarm
