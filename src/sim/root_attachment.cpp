@@ -40,6 +40,20 @@ RootAttachment::RootAttachment(const CellGeometry& cell, const FilopodiumGeometr
     neighbourhood_.push_back(n);
   }
   for (auto& n : neighbourhood_) n.weight /= total;
+  for (const auto& n : neighbourhood_) {
+    for (int a = 0; a < 4; ++a) {
+      const Vec3 g = n.weight * n.gradients.col(a);
+      auto it = std::find_if(node_gradients_.begin(), node_gradients_.end(),
+                             [&](const auto& e) { return e.first == n.nodes[a]; });
+      if (it == node_gradients_.end()) {
+        node_gradients_.emplace_back(n.nodes[a], g);
+      } else {
+        it->second += g;
+      }
+    }
+  }
+  std::sort(node_gradients_.begin(), node_gradients_.end(),
+            [](const auto& l, const auto& r) { return l.first < r.first; });
 }
 
 Vec3 RootAttachment::root_point(const Mat3X& x) const {
@@ -94,29 +108,20 @@ void RootAttachment::append_rows(const TetBody& body, const BeamChain& chain, in
       rotation_difference(chain.step_start_rotation(0), (q_body * rest_frame_).normalized()) +
       chain.rotation_since_step_start(0);
   const Mat3 r_body = q_body.toRotationMatrix();
-  // C_node: ω = Σ_node C_node v_node.
-  std::vector<std::pair<int, Mat3>> c;
-  for (const auto& n : neighbourhood_) {
-    for (int a = 0; a < 4; ++a) {
-      const Mat3 block_a = 0.5 * n.weight * skew(Vec3(r_body * n.gradients.col(a)));
-      auto it =
-          std::find_if(c.begin(), c.end(), [&](const auto& e) { return e.first == n.nodes[a]; });
-      if (it == c.end()) {
-        c.emplace_back(n.nodes[a], block_a);
-      } else {
-        it->second += block_a;
-      }
-    }
+  // ω = Σ_node C_node v_node, C_node = ½ [R_b ĝ_node]×.
+  std::vector<Mat3> c(node_gradients_.size());
+  for (std::size_t i = 0; i < node_gradients_.size(); ++i) {
+    c[i] = 0.5 * skew(Vec3(r_body * node_gradients_[i].second));
   }
-  std::sort(c.begin(), c.end(), [](const auto& l, const auto& r) { return l.first < r.first; });
   for (int k = 0; k < 3; ++k) {
     ConstraintRow& r = start(3 + k, angle_violation[k], radius_um_);
+    r.entries.reserve(1 + 2 * node_gradients_.size());  // [·]× has two entries in a row
     r.entries.push_back({chain_component_, 3 + k, 1.0});
-    for (const auto& [node, m] : c) {
-      const Eigen::Index dof = body.dof_index(node);
+    for (std::size_t i = 0; i < node_gradients_.size(); ++i) {
+      const Eigen::Index dof = body.dof_index(node_gradients_[i].first);
       if (dof < 0) continue;
       for (int b = 0; b < 3; ++b) {
-        if (m(k, b) != 0.0) r.entries.push_back({body_component_, dof + b, -m(k, b)});
+        if (c[i](k, b) != 0.0) r.entries.push_back({body_component_, dof + b, -c[i](k, b)});
       }
     }
   }

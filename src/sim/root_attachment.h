@@ -9,6 +9,7 @@
 // tetrahedron); its rate, linearised, is ω = ½ curl v of the same tetrahedra, which gives the
 // orientation rows' entries over the body's nodes. The moment of the root is so spread over
 // the root's neighbourhood instead of one node.
+#include <utility>
 #include <vector>
 
 #include "common/types.h"
@@ -56,6 +57,9 @@ class RootAttachment {
   double radius_um_;
   Quat rest_frame_;  ///< the first beam node's rest rotation
   std::vector<NeighbourTet> neighbourhood_;
+  // Per node of the neighbourhood, ascending: Σ w ∇N_a over its tetrahedra, so that a step's
+  // orientation entries are ½ [R_b ĝ]× node by node (the rate is linear in the gradients).
+  std::vector<std::pair<int, Vec3>> node_gradients_;
 };
 
 }  // namespace filosim
