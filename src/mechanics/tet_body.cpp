@@ -425,7 +425,8 @@ StepStatus TetBody::free_motion() {
         (core_targets_.col(static_cast<Eigen::Index>(c)) - positions_.col(i)) / h -
         v.segment<3>(3 * i);
   }
-  const VecX b_free = free_part(b - system_times(dv, alpha, beta, core_tets_));
+  const VecX b_free =
+      free_part(core_nodes_.empty() ? b : VecX(b - system_times(dv, alpha, beta, core_tets_)));
   if (!b_free.allFinite()) return StepStatus::not_finite;
   VecX dv_free;
   const StepStatus solved = solve_free_motion(b_free, alpha, beta, dv_free);

@@ -214,7 +214,8 @@ class TetBody final : public Component {
   double last_beta_ = 0.0;  // h r_K + h² of the last step
   // The element state at positions_ while state_current_ (elastic_energy() evaluates it at
   // the end of a step, the next free_motion() uses it); otherwise at the last free motion's
-  // start, which the node rotations and blocks_ were computed from.
+  // start, which the node rotations, the products with K (stiffness_times, and so the core's
+  // reactions to the correction) and blocks_ were computed from.
   void update_element_state() const;
   mutable ElementState state_;
   mutable bool state_current_ = false;
