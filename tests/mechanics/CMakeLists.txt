@@ -29,6 +29,7 @@ filosim_add_test_suite(mechanics
           test_constraint_row.cpp
           test_contact_patch.cpp
           test_dense_cholesky.cpp
+          test_for_each_component.cpp
           ${PROJECT_SOURCE_DIR}/tests/support/lcp_enumeration.cpp
           test_lcp_enumeration.cpp
           test_pgs.cpp
