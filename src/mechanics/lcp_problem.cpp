@@ -52,10 +52,8 @@ void for_each_term(const Eigen::SparseMatrix<double>& w, const Eigen::Ref<const 
 void product_pass(const LcpProblem& problem, const Eigen::Ref<const VecX>& impulse, VecX& violation,
                   VecX* terms) {
   const Eigen::SparseMatrix<double>& w = problem.compliance;
-  if (terms == nullptr) {
-    violation = VecX::Zero(problem.size());  // Wλ first, then q: the sum as Eigen forms it
-    for_each_term(w, impulse, [&](Eigen::Index row, double term) { violation[row] += term; });
-    violation = problem.free_violation + violation;
+  if (terms == nullptr) {  // Wλ first, then q: the sum as Eigen forms it
+    violation = problem.free_violation + compliance_times(problem, impulse);
     return;
   }
   Eigen::Matrix2Xd sums(2, problem.size());  // per row: Σ W_ij λ_j, |q_i| + Σ |W_ij λ_j|
@@ -82,6 +80,12 @@ double roundoff_from_terms(const LcpProblem& problem, const VecX& terms) {
 }
 
 }  // namespace
+
+VecX compliance_times(const LcpProblem& problem, const Eigen::Ref<const VecX>& v) {
+  VecX out = VecX::Zero(problem.size());
+  for_each_term(problem.compliance, v, [&](Eigen::Index row, double term) { out[row] += term; });
+  return out;
+}
 
 VecX violations(const LcpProblem& problem, const Eigen::Ref<const VecX>& impulse) {
   VecX violation;

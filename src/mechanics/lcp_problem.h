@@ -37,6 +37,8 @@ LcpProblem make_lcp_problem(std::span<const ConstraintRow> rows,
 
 /// δ = q + W λ [row unit].
 VecX violations(const LcpProblem& problem, const Eigen::Ref<const VecX>& impulse);
+/// W v over the columns of v's nonzeros (W λ of violations(), before q is added).
+VecX compliance_times(const LcpProblem& problem, const Eigen::Ref<const VecX>& v);
 
 /// The largest row_residual() over the rows [µm] and the row where it is; NaN (and that row)
 /// as soon as one row's residual is not a number. Row -1 for an empty problem.

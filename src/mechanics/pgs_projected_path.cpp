@@ -7,18 +7,6 @@ namespace {
 
 using Sparse = Eigen::SparseMatrix<double>;
 
-// W v over v's nonzeros (d is zero off the active set).
-VecX times_compliance(const LcpProblem& problem, const VecX& v) {
-  VecX out = VecX::Zero(problem.size());
-  for (Eigen::Index j = 0; j < v.size(); ++j) {
-    if (v[j] == 0.0) continue;
-    for (Sparse::InnerIterator it(problem.compliance, j); it; ++it) {
-      out[it.row()] += it.value() * v[j];
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 ProjectedPath::ProjectedPath(const LcpProblem& problem, const VecX& impulse, const VecX& violation,
@@ -27,7 +15,7 @@ ProjectedPath::ProjectedPath(const LcpProblem& problem, const VecX& impulse, con
       impulse_(impulse),
       violation_(violation),
       direction_(direction),
-      w_direction_(times_compliance(problem, direction)),
+      w_direction_(compliance_times(problem, direction)),
       clamped_impulse_(VecX::Zero(problem.size())),
       clamped_direction_(VecX::Zero(problem.size())),
       clamped_(static_cast<std::size_t>(problem.size()), 0) {

@@ -327,7 +327,7 @@ VecX TetBody::mass_times(const VecX& v) const {
 }
 
 VecX TetBody::system_times(const VecX& dv, double alpha, double beta,
-                           std::span<const int> tets) const {
+                           const std::vector<int>* tets) const {
   VecX k_dv;
   stiffness_times(dv, k_dv, tets);
   return beta * k_dv + alpha * mass_times(dv);
@@ -341,7 +341,7 @@ Mat34 TetBody::element_product(const VecX& v, size_t e) const {
   return tet_stiffness_product(state_.rotated_gradients[e], rest_[e].volume_um3, lame_, ve);
 }
 
-void TetBody::stiffness_times(const VecX& v, VecX& out, std::span<const int> tets) const {
+void TetBody::stiffness_times(const VecX& v, VecX& out, const std::vector<int>* tets) const {
   // Added into the nodes in tetrahedron order, one body on one thread: each node's sum then
   // has stiffness_row's terms in its order (the same bits, any thread count), without a
   // buffer of the elements' products to gather from (0.75 of that time on the paper bodies;
@@ -353,10 +353,10 @@ void TetBody::stiffness_times(const VecX& v, VecX& out, std::span<const int> tet
       out.segment<3>(3 * mesh_.tets(a, static_cast<Eigen::Index>(e))) += product.col(a);
     }
   };
-  if (tets.empty()) {
+  if (tets == nullptr) {
     for (size_t e = 0; e < rest_.size(); ++e) each(e);
   } else {
-    for (const int e : tets) each(static_cast<size_t>(e));
+    for (const int e : *tets) each(static_cast<size_t>(e));
   }
 }
 
@@ -425,8 +425,7 @@ StepStatus TetBody::free_motion() {
         (core_targets_.col(static_cast<Eigen::Index>(c)) - positions_.col(i)) / h -
         v.segment<3>(3 * i);
   }
-  const VecX b_free =
-      free_part(core_nodes_.empty() ? b : VecX(b - system_times(dv, alpha, beta, core_tets_)));
+  const VecX b_free = free_part(b - system_times(dv, alpha, beta, &core_tets_));
   if (!b_free.allFinite()) return StepStatus::not_finite;
   VecX dv_free;
   const StepStatus solved = solve_free_motion(b_free, alpha, beta, dv_free);

@@ -24,7 +24,6 @@
 //   converged in free_motion_max_iterations, A is factorised and solved directly;
 //   last_free_motion_factorized() says so.
 #include <optional>
-#include <span>
 #include <vector>
 
 #include "geometry/tet_mesh.h"
@@ -161,13 +160,14 @@ class TetBody final : public Component {
   Mat34 element_positions(const Mat3X& x, size_t e) const;
   VecX gather(const std::vector<Mat34>& per_tet) const;  // per node, in tetrahedron order
   VecX mass_times(const VecX& v) const;
-  // (α M + β K) Δv, 3n; K over `tets` alone (ascending), or all of them if empty.
+  // (α M + β K) Δv, 3n; K over the tetrahedra `tets` alone if given (below).
   VecX system_times(const VecX& dv, double alpha, double beta,
-                    std::span<const int> tets = {}) const;
+                    const std::vector<int>* tets = nullptr) const;
   // K v (3n) at state_'s rotations, element by element (tet_stiffness_product), without
-  // assembling K; over `tets` alone (ascending: a v that vanishes outside them), or all if
-  // empty. stiffness_row: node i's three entries alone, the same bits as the full product's.
-  void stiffness_times(const VecX& v, VecX& out, std::span<const int> tets = {}) const;
+  // assembling K: over every tetrahedron, or over `tets` alone (ascending; for a v that
+  // vanishes off them, as the core's Δv off core_tets_). stiffness_row: node i's three entries
+  // alone, the same bits as the full product's.
+  void stiffness_times(const VecX& v, VecX& out, const std::vector<int>* tets = nullptr) const;
   Vec3 stiffness_row(const VecX& v, Eigen::Index i) const;
   Mat34 element_product(const VecX& v, size_t e) const;  // tetrahedron e's (R K_e Rᵀ) v_e
   // blocks_ and system_ = α M + β K at state_ (for a factorisation); false if not finite.

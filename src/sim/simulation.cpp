@@ -32,7 +32,7 @@ struct Simulation::Impl {
   StepTime time() const;  // of the step last taken (or being taken)
   void drive();
   void hand_positions_to_detection();
-  void hold_beside_free_motion();
+  void free_motions_and_hold();
   void measure_contacts();
   void make_rows();
   PgsResult solve_rows();
@@ -262,12 +262,12 @@ std::string Simulation::Impl::cells_of(const std::vector<int>& components) const
   return out.empty() ? "static obstacles" : out;
 }
 
-// The pairs at the step's start are found beside the free motion: the proximity layer works on
+// The pairs at the step's start are found alongside the free motions: the proximity layer works on
 // its own copy of the start positions, so the two share no state. It is one more task among
 // the components', after the bodies (the longest) and before the chains, so that the thread
 // that finishes its body first takes it. Its time is its own (detection); the dynamics' is the
 // wall time of all of them.
-void Simulation::Impl::hold_beside_free_motion() {
+void Simulation::Impl::free_motions_and_hold() {
   const auto components = model.components();
   const std::size_t bodies = static_cast<std::size_t>(model.body_count());
   const std::size_t hold = contact_set ? 1 : 0;
@@ -337,7 +337,7 @@ const StepRecord& Simulation::step() {
   s.record = StepRecord::at(s.time());
   s.drive();
   s.guard.remember(s.model);
-  s.hold_beside_free_motion();
+  s.free_motions_and_hold();
   Stopwatch clock;
   s.measure_contacts();
   s.record.ms_detection += 1e3 * clock.seconds();
