@@ -45,6 +45,50 @@ TEST(LabelRaster, SphereVoxelVolumeWithinOnePercentOfTheMesh) {
   EXPECT_EQ(m.tie_voxels, 0);
 }
 
+// A cube of edge 0.7 µm split into the six tetrahedra around its diagonal (Kuhn), on a grid of
+// 0.07 µm whose voxel centres lie on the split's inner faces (x = y, y = z, x = z) and on the
+// diagonal itself, with coordinates that are not exact in binary: every centre in the cube is
+// in some tetrahedron, so the mask holds exactly the 10³ centres, none lost between two of them.
+TEST(LabelRaster, NoVoxelCentreFallsBetweenTetrahedraThatShareAFace) {
+  const double edge = 0.7, voxel = 0.07, corner = 0.35;
+  TetMesh mesh;
+  mesh.rest_positions.resize(3, 8);
+  for (int n = 0; n < 8; ++n) {
+    mesh.rest_positions.col(n) =
+        Vec3::Constant(corner) + edge * Vec3(n & 1, (n >> 1) & 1, (n >> 2) & 1);
+  }
+  // Node 0 to node 7 through one axis step at a time, each order of the three axes a tetrahedron.
+  const int orders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  mesh.tets.resize(4, 6);
+  for (int t = 0; t < 6; ++t) {
+    int node = 0;
+    mesh.tets(0, t) = 0;
+    for (int s = 0; s < 3; ++s) {
+      node |= 1 << orders[t][s];
+      mesh.tets(s + 1, t) = node;
+    }
+    const auto x = [&](int a) { return Vec3(mesh.rest_positions.col(mesh.tets(a, t))); };
+    Mat3 ds;
+    ds << x(1) - x(0), x(2) - x(0), x(3) - x(0);
+    if (ds.determinant() < 0) std::swap(mesh.tets(1, t), mesh.tets(2, t));
+  }
+  Geometry g;
+  g.cells.push_back(cell_with_surface(1, mesh));
+  // Centres at corner + (i + 0.5) voxel, i = 0..9, inside; the grid reaches a voxel beyond.
+  const LabelMasks m = rasterize_labels(
+      g, rest_frame(g), grid(Vec3::Constant(corner - voxel), voxel, Vec3i(12, 12, 12)));
+  long count = 0, on_diagonal_planes = 0;
+  for (int k = 0; k < 12; ++k)
+    for (int j = 0; j < 12; ++j)
+      for (int i = 0; i < 12; ++i) {
+        const bool in = m.cells(i, j, k) == 1;
+        count += in;
+        on_diagonal_planes += in && (i == j || j == k || i == k);
+      }
+  EXPECT_EQ(count, 1000);
+  EXPECT_EQ(on_diagonal_planes, 1000 - 10 * 9 * 8);  // all but the centres with i, j, k distinct
+}
+
 TEST(LabelRaster, FilopodiumVoxelsHugTheCentrelineAndSkipTheBody) {
   Geometry g;
   g.cells.push_back(
