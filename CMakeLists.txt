@@ -25,6 +25,41 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
+# The instruction set the code is compiled for. "auto": x86-64-v3 (AVX2, FMA; Haswell and Zen
+# on) when the compiler can target it and the CPU building it has it, the compiler's default
+# otherwise; "default": the compiler's default (binaries that run on any x86-64); anything else
+# is passed on as -march=. x86-64-v3 takes 0.90–0.97 of the mechanics' time of the default on
+# the paper's two-cell scene, 0.94 on average on its compressed cut (docs/performance.md): the
+# bodies' substitutions, K products and compliance are packed arithmetic. Results differ from the default's in the last bits (FMA,
+# wider packets), as they do between CPUs for OpenBLAS's kernels; run.json's provenance says
+# which instruction set made them.
+set(FILOSIM_ARCH "auto" CACHE STRING "Target instruction set: auto, default or a -march= value")
+set(FILOSIM_MARCH "")
+if(FILOSIM_ARCH STREQUAL "auto")
+  include(CheckCXXCompilerFlag)
+  include(CheckCXXSourceRuns)
+  check_cxx_compiler_flag(-march=x86-64-v3 FILOSIM_COMPILER_HAS_X86_64_V3)
+  if(FILOSIM_COMPILER_HAS_X86_64_V3 AND NOT CMAKE_CROSSCOMPILING)
+    # Compiled for the default target, so that it runs, and answers, on any x86-64 CPU.
+    check_cxx_source_runs([[
+      int main() {
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                       __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("f16c")
+                   ? 0 : 1;
+      }]] FILOSIM_HOST_HAS_X86_64_V3)
+    if(FILOSIM_HOST_HAS_X86_64_V3)
+      set(FILOSIM_MARCH x86-64-v3)
+    endif()
+  endif()
+elseif(NOT FILOSIM_ARCH STREQUAL "default" AND NOT FILOSIM_ARCH STREQUAL "")
+  set(FILOSIM_MARCH ${FILOSIM_ARCH})
+endif()
+if(FILOSIM_MARCH)
+  add_compile_options(-march=${FILOSIM_MARCH})
+endif()
+message(STATUS "filosim: instruction set ${FILOSIM_MARCH} (FILOSIM_ARCH=${FILOSIM_ARCH})")
+
 include(GNUInstallDirs)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -37,12 +72,17 @@ include(extern/filosim_target.cmake)
 
 # Warnings as errors on our own code only (third-party headers are SYSTEM includes).
 # -Wrestrict is off: GCC 12 reports false positives inside std::string at -O3 (GCC PR 105329).
+# With -march set, GCC 12 also reports -Warray-bounds inside Eigen's AVX loads of fixed-size
+# vectors (beam_kinematics.h) and -Wstringop-overflow in std::reverse over a fixed byte buffer
+# (vtu_reader.cpp), both in code whose bounds are checked: off for such builds.
 # The fuzz build (clang) reports warnings without failing: GCC's verdict is the one CI keeps.
 add_library(filosim_warnings INTERFACE)
 target_compile_options(filosim_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Wno-unused-parameter>
   $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<NOT:$<BOOL:${FILOSIM_FUZZ}>>>:-Werror>
-  $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU>>:-Wno-restrict>)
+  $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU>>:-Wno-restrict>
+  $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU>,$<BOOL:${FILOSIM_MARCH}>>:-Wno-array-bounds>
+  $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU>,$<BOOL:${FILOSIM_MARCH}>>:-Wno-stringop-overflow>)
 # Undefined behaviour aborts (-fno-sanitize-recover) instead of printing and going on, so that a
 # test or fuzz run that hits it fails.
 if(FILOSIM_SANITIZE OR FILOSIM_FUZZ)

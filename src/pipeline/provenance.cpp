@@ -25,6 +25,20 @@ std::string cpu_model() {
   return "unknown";
 }
 
+// The vector instructions this build was compiled for (CMake's FILOSIM_ARCH): builds for
+// x86-64 and for x86-64-v3 give results that differ in their last bits.
+std::string instruction_set() {
+#if defined(__AVX512F__)
+  return "AVX-512F, AVX2, FMA";
+#elif defined(__AVX2__) && defined(__FMA__)
+  return "AVX2, FMA";
+#elif defined(__AVX__)
+  return "AVX";
+#else
+  return "SSE2";
+#endif
+}
+
 std::string first_line(const char* text) {
   const std::string s(text);
   return s.substr(0, s.find('\n'));
@@ -46,6 +60,7 @@ std::vector<std::pair<std::string, std::string>> provenance() {
       {"fftw", fftwf_version},
       {"libtiff", first_line(TIFFGetVersion())},
       {"cpu", cpu_model()},
+      {"instruction_set", instruction_set()},
   };
 }
 

@@ -55,7 +55,8 @@ TEST(RunReport, HoldsEveryKeyOfTheContractWithItsType) {
   EXPECT_EQ(r["complete"], true);
   EXPECT_EQ(r["frames_written"], 3);
   expect_keys(r["provenance"],
-              {"compiler", "bullet", "eigen", "cholmod", "blas", "fftw", "libtiff", "cpu"},
+              {"compiler", "bullet", "eigen", "cholmod", "blas", "fftw", "libtiff", "cpu",
+               "instruction_set"},
               &Json::is_string, "provenance");
   for (const auto& [k, v] : r["provenance"].items())
     EXPECT_FALSE(v.get<std::string>().empty()) << k;
