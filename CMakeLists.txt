@@ -25,15 +25,16 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
-# The instruction set the code is compiled for. "auto": x86-64-v3 (AVX2, FMA; Haswell and Zen
-# on) when the compiler can target it and the CPU building it has it, the compiler's default
-# otherwise; "default": the compiler's default (binaries that run on any x86-64); anything else
-# is passed on as -march=. x86-64-v3 takes 0.90–0.97 of the mechanics' time of the default on
-# the paper's two-cell scene, 0.94 on average on its compressed cut (docs/performance.md): the
-# bodies' substitutions, K products and compliance are packed arithmetic. Results differ from the default's in the last bits (FMA,
-# wider packets), as they do between CPUs for OpenBLAS's kernels; run.json's provenance says
-# which instruction set made them.
-set(FILOSIM_ARCH "auto" CACHE STRING "Target instruction set: auto, default or a -march= value")
+# The instruction set the code is compiled for. "default": the compiler's default (binaries that
+# run on any x86-64, and the same meshes and results from one such build to the next); "auto":
+# x86-64-v3 (AVX2, FMA; Haswell and Zen on) when the compiler can target it and the CPU building
+# it has it, the default otherwise; anything else is passed on as -march=. x86-64-v3 takes
+# 0.90–0.97 of the mechanics' time of the default on the paper's two-cell scene, 0.94 on its
+# compressed cut (docs/performance.md), but its rounding (FMA, wider packets) reaches the
+# meshing: the same scene gets meshes a few nodes apart (1371 against 1372 nodes), so its
+# datasets are not the default build's. run.json's provenance says which instruction set made a
+# run.
+set(FILOSIM_ARCH "default" CACHE STRING "Target instruction set: default, auto or a -march= value")
 set(FILOSIM_MARCH "")
 if(FILOSIM_ARCH STREQUAL "auto")
   include(CheckCXXCompilerFlag)
@@ -57,8 +58,10 @@ elseif(NOT FILOSIM_ARCH STREQUAL "default" AND NOT FILOSIM_ARCH STREQUAL "")
 endif()
 if(FILOSIM_MARCH)
   add_compile_options(-march=${FILOSIM_MARCH})
+  message(STATUS "filosim: compiled for -march=${FILOSIM_MARCH} (FILOSIM_ARCH=${FILOSIM_ARCH})")
+else()
+  message(STATUS "filosim: compiled for the compiler's default target (FILOSIM_ARCH=${FILOSIM_ARCH})")
 endif()
-message(STATUS "filosim: instruction set ${FILOSIM_MARCH} (FILOSIM_ARCH=${FILOSIM_ARCH})")
 
 include(GNUInstallDirs)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)

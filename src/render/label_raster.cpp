@@ -65,8 +65,8 @@ bool on_inner_side(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, d
 // orientation (on_inner_side), so that a point on a face that two tetrahedra share, or on an
 // edge or node, is in at least one of them whatever the rounding: the one that holds it exactly
 // has every face's verdict "inside" or "uncertain", both counted in. (By the barycentric
-// coordinates alone such a point could fall out of both: a mesh of a sphere whose nodes share
-// the voxel grid's planes lost 1.9 % of its voxels so when built with FMA.)
+// coordinates alone such a point could fall out of both: built with FMA, a mesh of a sphere
+// whose nodes share the voxel grid's planes lost 1.9 % of its voxels that way.)
 bool tetrahedron_holds(const Vec3& x0, const Mat3& ds, const Mat3& inverse, const Vec3& p) {
   // The barycentric coordinates' rounding is ~1e-16 times the edge matrix's condition; the
   // margin leaves the meshes' worst elements (radius–edge ratio ~2) far inside it.

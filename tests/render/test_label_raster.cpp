@@ -74,7 +74,8 @@ TEST(LabelRaster, NoVoxelCentreFallsBetweenTetrahedraThatShareAFace) {
   }
   Geometry g;
   g.cells.push_back(cell_with_surface(1, mesh));
-  // Centres at corner + (i + 0.5) voxel, i = 0..9, inside; the grid reaches a voxel beyond.
+  // The grid starts a voxel before the cube: centres 1..10 along each axis lie in it, 0 and 11
+  // outside.
   const LabelMasks m = rasterize_labels(
       g, rest_frame(g), grid(Vec3::Constant(corner - voxel), voxel, Vec3i(12, 12, 12)));
   long count = 0, on_diagonal_planes = 0;
