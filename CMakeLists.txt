@@ -26,7 +26,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 # The instruction set the code is compiled for. "default": the compiler's default (binaries that
-# run on any x86-64, and the same meshes and results from one such build to the next); "auto":
+# run on any x86-64, and the same meshes from one such build to the next); "auto":
 # x86-64-v3 (AVX2, FMA; Haswell and Zen on) when the compiler can target it and the CPU building
 # it has it, the default otherwise; anything else is passed on as -march=. x86-64-v3 takes
 # 0.90–0.97 of the mechanics' time of the default on the paper's two-cell scene, 0.94 on its
