@@ -480,6 +480,10 @@ MatX TetBody::compliance(const SparseRowMatrix& rows) const {
 
 void TetBody::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) {
   assert(generalized_impulse.size() == dof_count() && last_step_s_ > 0.0);
+  // The core's reactions below apply K at state_, which must still be the free motion's start
+  // (the rotations its reactions were formed with): nothing may evaluate the element state at
+  // the moved positions between the free motion and the correction.
+  assert(!state_current_);
   VecX dv = VecX::Zero(3 * node_count());
   MatX dv_free(dof_count(), 1);
   solve(generalized_impulse, dv_free);

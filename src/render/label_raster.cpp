@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "geometry/closest_points.h"
+#include "geometry/tet_locator.h"
 #include "render/segment_voxels.h"
 
 namespace filosim {
@@ -40,51 +41,12 @@ void for_each_voxel(const VoxelRange& r, F&& f) {
       for (int i = r.lo.x(); i <= r.hi.x(); ++i) f(i, j, k);
 }
 
-// Whether p lies on the side of the plane through a, b, c where `side` (the sign of the same
-// determinant for the tetrahedron's fourth node) says the tetrahedron is, counting the plane
-// itself, and every p too close to it for the determinant's sign to be certain, as inside. The
-// determinant and its error bound are Shewchuk's orient3d (error bound A, taken four times over
-// for contracted multiply-adds).
-bool on_inner_side(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, double side) {
-  const Vec3 ad = a - p, bd = b - p, cd = c - p;
-  const double bc = bd.y() * cd.z() - bd.z() * cd.y();
-  const double ca = cd.y() * ad.z() - cd.z() * ad.y();
-  const double ab = ad.y() * bd.z() - ad.z() * bd.y();
-  const double det = ad.x() * bc + bd.x() * ca + cd.x() * ab;
-  const double permanent =
-      (std::abs(bd.y() * cd.z()) + std::abs(bd.z() * cd.y())) * std::abs(ad.x()) +
-      (std::abs(cd.y() * ad.z()) + std::abs(cd.z() * ad.y())) * std::abs(bd.x()) +
-      (std::abs(ad.y() * bd.z()) + std::abs(ad.z() * bd.y())) * std::abs(cd.x());
-  if (std::abs(det) <= 4 * 7.771561172376103e-16 * permanent) return true;
-  return (det > 0) == (side > 0);
-}
-
-// Whether p lies in the tetrahedron with nodes x0 and x0 + the columns of ds, whose inverse is
-// `inverse`, counting its boundary in. Decided by the barycentric coordinates b = inverse (p −
-// x0) where they are clearly inside or outside; within a margin of a face, face by face by
-// orientation (on_inner_side), so that a point on a face that two tetrahedra share, or on an
-// edge or node, is in at least one of them whatever the rounding: the one that holds it exactly
-// has every face's verdict "inside" or "uncertain", both counted in. (By the barycentric
-// coordinates alone such a point could fall out of both: built with FMA, a mesh of a sphere
-// whose nodes share the voxel grid's planes lost 1.9 % of its voxels that way.)
-bool tetrahedron_holds(const Vec3& x0, const Mat3& ds, const Mat3& inverse, const Vec3& p) {
-  // The barycentric coordinates' rounding is ~1e-16 times the edge matrix's condition; the
-  // margin leaves the meshes' worst elements (radius–edge ratio ~2) far inside it.
-  constexpr double margin = 1e-9;
-  const Vec3 b = inverse * (p - x0);
-  const double b0 = 1.0 - b.sum();
-  const double least = std::min(b.minCoeff(), b0);
-  if (least > margin) return true;
-  if (least < -margin) return false;
-  const Vec3 x1 = x0 + ds.col(0), x2 = x0 + ds.col(1), x3 = x0 + ds.col(2);
-  // For each face, the sign of det[a − d, b − d, c − d] at the fourth node d.
-  const auto side = [](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-    return (a - d).dot((b - d).cross(c - d));
-  };
-  return on_inner_side(x1, x2, x3, p, side(x1, x2, x3, x0)) &&
-         on_inner_side(x0, x2, x3, p, side(x0, x2, x3, x1)) &&
-         on_inner_side(x0, x1, x3, p, side(x0, x1, x3, x2)) &&
-         on_inner_side(x0, x1, x2, p, side(x0, x1, x2, x3));
+// Whether barycentric coordinates (weights of a tetrahedron's last three vertices) lie in it,
+// within barycentric_tolerance as TetLocator counts them: by signs alone a voxel centre on a face
+// two tetrahedra share could fall out of both (built with FMA, a mesh of a sphere whose nodes
+// share the voxel grid's planes lost 1.9 % of its voxels so).
+bool in_tetrahedron(const Vec3& b) {
+  return b.minCoeff() >= -barycentric_tolerance && b.sum() <= 1.0 + barycentric_tolerance;
 }
 
 // Whether p lies in a cell's current body (in any of its tetrahedra).
@@ -98,7 +60,7 @@ bool body_holds(const CellGeometry& cell, const Mat3X& x, const Vec3& p) {
     const Vec3 hi = x0.cwiseMax((ds.colwise() + x0).rowwise().maxCoeff());
     if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
     if (!(std::abs(ds.determinant()) > 0.0)) continue;
-    if (tetrahedron_holds(x0, ds, ds.inverse(), p)) return true;
+    if (in_tetrahedron(ds.inverse() * (p - x0))) return true;
   }
   return false;
 }
@@ -198,7 +160,7 @@ class Rasterizer {
       }
       for_each_voxel(centres_within(grid_, lo, hi), [&](int i, int j, int k) {
         const Vec3 p = centre(grid_, i, j, k);
-        if (!tetrahedron_holds(x0, ds, inverse, p)) return;
+        if (!in_tetrahedron(inverse * (p - x0))) return;
         const std::size_t v = index(i, j, k);
         body_of_[v] = static_cast<std::uint16_t>(label);
         claim(v, p, label, kBody, [&] { return body_depth(cell, x, p); });
