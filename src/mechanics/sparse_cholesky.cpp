@@ -31,9 +31,11 @@ struct SparseCholesky::Cholmod {
   cholmod_dense* work_y = nullptr;
   cholmod_dense* work_e = nullptr;
   // single_precision_solve(): L's values in float and the workspace (the permuted vector,
-  // then a gather buffer for the largest supernode's off-diagonal rows).
+  // then a gather buffer for the largest supernode's off-diagonal rows); solve()'s of one
+  // right-hand side, the same in double.
   std::vector<float> values;
   std::vector<float> work;
+  std::vector<double> work_double;
 
   Cholmod() {
     use_single_threaded_blas();
@@ -113,6 +115,7 @@ void SparseCholesky::analyze(const SparseUpper& upper) {
   if (cholmod_->factor == nullptr) throw NumericalError("CHOLMOD analysis returned no factor");
   size_ = upper.rows();
   nonzeros_ = upper.nonZeros();
+  cholmod_->work_double.assign(cholmod_->factor->n + cholmod_->factor->maxesize, 0.0);
   // The fill-reducing order is fixed by the analysis: P A Pᵀ = L Lᵀ moves row Perm[i] to i.
   const int* perm = static_cast<const int*>(cholmod_->factor->Perm);
   inverse_permutation_.assign(static_cast<std::size_t>(size_), 0);
@@ -157,6 +160,44 @@ cholmod_dense dense_view(const Eigen::Ref<const MatX>& m) {
   return b;
 }
 
+// y ← L⁻ᵀ L⁻¹ y through L's supernodes (forward, then backward), as CHOLMOD's supernodal solve
+// does, with L's values lx and y in T; gather holds f.maxesize entries.
+template <class T>
+void supernodal_substitution(const cholmod_factor& f, const T* lx, T* y, T* gather) {
+  using Block = Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>, 0,
+                           Eigen::OuterStride<>>;
+  using Vector = Eigen::Map<Eigen::Matrix<T, Eigen::Dynamic, 1>>;
+  const int* super = static_cast<const int*>(f.super);
+  const int* pi = static_cast<const int*>(f.pi);
+  const int* px = static_cast<const int*>(f.px);
+  const int* s = static_cast<const int*>(f.s);
+  Vector g(gather, static_cast<Eigen::Index>(f.maxesize));
+  const auto nsuper = static_cast<int>(f.nsuper);
+  for (int k = 0; k < nsuper; ++k) {
+    const int k1 = super[k], nscol = super[k + 1] - k1;
+    const int nsrow = pi[k + 1] - pi[k], ne = nsrow - nscol;
+    const int* rows = s + pi[k] + nscol;
+    const Block l(lx + px[k], nsrow, nscol, Eigen::OuterStride<>(nsrow));
+    Vector x1(y + k1, nscol);
+    l.topRows(nscol).template triangularView<Eigen::Lower>().solveInPlace(x1);
+    if (ne == 0) continue;
+    g.head(ne).noalias() = l.bottomRows(ne) * x1;
+    for (int i = 0; i < ne; ++i) y[rows[i]] -= g[i];
+  }
+  for (int k = nsuper - 1; k >= 0; --k) {
+    const int k1 = super[k], nscol = super[k + 1] - k1;
+    const int nsrow = pi[k + 1] - pi[k], ne = nsrow - nscol;
+    const int* rows = s + pi[k] + nscol;
+    const Block l(lx + px[k], nsrow, nscol, Eigen::OuterStride<>(nsrow));
+    Vector x1(y + k1, nscol);
+    if (ne > 0) {
+      for (int i = 0; i < ne; ++i) g[i] = y[rows[i]];
+      x1.noalias() -= l.bottomRows(ne).transpose() * g.head(ne);
+    }
+    l.topRows(nscol).template triangularView<Eigen::Lower>().transpose().solveInPlace(x1);
+  }
+}
+
 }  // namespace
 
 const double* SparseCholesky::substitute(int system, const Eigen::Ref<const MatX>& rhs) const {
@@ -173,6 +214,20 @@ void SparseCholesky::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> o
   assert(status_ == CholeskyStatus::ok && rhs.rows() == size_ && out.rows() == size_ &&
          out.cols() == rhs.cols());
   if (rhs.cols() == 0) return;
+  if (rhs.cols() == 1) {
+    // One right-hand side by the substitution above: cholmod_solve2 makes a BLAS-2 call per
+    // supernode for it, and each such OpenBLAS call takes a process-wide lock for its buffer,
+    // which the bodies' corrections, side by side, queue on (the two-cell paper scene's first
+    // 30 frames: 12 % of all samples under the correction, two thirds of them in OpenBLAS's
+    // allocator and locks).
+    const cholmod_factor& f = *cholmod_->factor;
+    const int* perm = static_cast<const int*>(f.Perm);
+    double* y = cholmod_->work_double.data();
+    for (Eigen::Index i = 0; i < size_; ++i) y[i] = rhs(perm[i], 0);
+    supernodal_substitution(f, static_cast<const double*>(f.x), y, y + size_);
+    for (Eigen::Index i = 0; i < size_; ++i) out(perm[i], 0) = y[i];
+    return;
+  }
   const double* x = substitute(CHOLMOD_A, rhs);
   out = Eigen::Map<const MatX, 0, Eigen::OuterStride<>>(
       x, rhs.rows(), rhs.cols(),
@@ -192,46 +247,13 @@ bool SparseCholesky::has_single_precision_factor() const { return !cholmod_->val
 void SparseCholesky::single_precision_solve(const Eigen::Ref<const VecX>& rhs,
                                             Eigen::Ref<VecX> out) const {
   assert(has_single_precision_factor() && rhs.size() == size_ && out.size() == size_);
-  // x = Pᵀ L⁻ᵀ L⁻¹ P b through L's supernodes (forward, then backward), as CHOLMOD's
-  // supernodal solve does, with L and the vectors in float.
-  using Block = Eigen::Map<const Eigen::MatrixXf, 0, Eigen::OuterStride<>>;
-  using Vector = Eigen::Map<Eigen::VectorXf>;
+  // x = Pᵀ L⁻ᵀ L⁻¹ P b with L and the vectors in float.
   const cholmod_factor& f = *cholmod_->factor;
-  const int* super = static_cast<const int*>(f.super);
-  const int* pi = static_cast<const int*>(f.pi);
-  const int* px = static_cast<const int*>(f.px);
-  const int* s = static_cast<const int*>(f.s);
   const int* perm = static_cast<const int*>(f.Perm);
-  const float* lx = cholmod_->values.data();
-  const auto n = static_cast<Eigen::Index>(size_);
   float* y = cholmod_->work.data();
-  Vector g(y + n, static_cast<Eigen::Index>(f.maxesize));
-  for (Eigen::Index i = 0; i < n; ++i) y[i] = static_cast<float>(rhs[perm[i]]);
-  const auto nsuper = static_cast<int>(f.nsuper);
-  for (int k = 0; k < nsuper; ++k) {
-    const int k1 = super[k], nscol = super[k + 1] - k1;
-    const int nsrow = pi[k + 1] - pi[k], ne = nsrow - nscol;
-    const int* rows = s + pi[k] + nscol;
-    const Block l(lx + px[k], nsrow, nscol, Eigen::OuterStride<>(nsrow));
-    Vector x1(y + k1, nscol);
-    l.topRows(nscol).triangularView<Eigen::Lower>().solveInPlace(x1);
-    if (ne == 0) continue;
-    g.head(ne).noalias() = l.bottomRows(ne) * x1;
-    for (int i = 0; i < ne; ++i) y[rows[i]] -= g[i];
-  }
-  for (int k = nsuper - 1; k >= 0; --k) {
-    const int k1 = super[k], nscol = super[k + 1] - k1;
-    const int nsrow = pi[k + 1] - pi[k], ne = nsrow - nscol;
-    const int* rows = s + pi[k] + nscol;
-    const Block l(lx + px[k], nsrow, nscol, Eigen::OuterStride<>(nsrow));
-    Vector x1(y + k1, nscol);
-    if (ne > 0) {
-      for (int i = 0; i < ne; ++i) g[i] = y[rows[i]];
-      x1.noalias() -= l.bottomRows(ne).transpose() * g.head(ne);
-    }
-    l.topRows(nscol).triangularView<Eigen::Lower>().transpose().solveInPlace(x1);
-  }
-  for (Eigen::Index i = 0; i < n; ++i) out[perm[i]] = static_cast<double>(y[i]);
+  for (Eigen::Index i = 0; i < size_; ++i) y[i] = static_cast<float>(rhs[perm[i]]);
+  supernodal_substitution(f, cholmod_->values.data(), y, y + size_);
+  for (Eigen::Index i = 0; i < size_; ++i) out[perm[i]] = static_cast<double>(y[i]);
 }
 
 MatX SparseCholesky::inverse_quadratic_form(
