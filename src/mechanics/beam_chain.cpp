@@ -156,12 +156,9 @@ void BeamChain::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) c
   factor_.solve_in_place(out);
 }
 
-void BeamChain::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) {
-  assert(generalized_impulse.size() == dof_count());
-  Matrix6X dv = Eigen::Map<const Matrix6X>(generalized_impulse.data(), 6, node_count());
-  Eigen::Map<VecX> flat(dv.data(), dof_count());
-  factor_.solve_in_place(flat);
-  velocities_ += dv;
+void BeamChain::apply_velocity_change(const Eigen::Ref<const VecX>& velocity_change) {
+  assert(velocity_change.size() == dof_count());
+  velocities_ += Eigen::Map<const Matrix6X>(velocity_change.data(), 6, node_count());
   advance_from_step_start();
 }
 

@@ -55,7 +55,7 @@ class BeamChain final : public Component {
   /// On failure (status != ok) the state is left as it was.
   StepStatus free_motion() override;
   void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const override;
-  void apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) override;
+  void apply_velocity_change(const Eigen::Ref<const VecX>& velocity_change) override;
   /// From the block factorisation, O(n) per row (BlockTridiagonalCholesky::compliance).
   MatX compliance(const SparseRowMatrix& rows) const override;
   double kinetic_energy() const override;
@@ -68,7 +68,7 @@ class BeamChain final : public Component {
   /// Node i's rotation at the start of the step under way or last made (q_t, before
   /// free_motion() moved it), and the rotation vector h ω its current velocity turns it by from
   /// there: within a step the node's rotation is exp(h ω) q_t, after the free motion and after
-  /// every correction (apply_impulse()). Before the first step and after set_state(), q_t is
+  /// every correction (apply_velocity_change()). Before the first step and after set_state(), q_t is
   /// the current rotation.
   const Quat& step_start_rotation(Eigen::Index i) const { return step_start_rotations_[i]; }
   Vec3 rotation_since_step_start(Eigen::Index i) const;

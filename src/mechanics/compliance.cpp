@@ -236,19 +236,39 @@ VecX Compliance::generalized_impulse(int component, const Eigen::Ref<const VecX>
   return pc.jacobian.transpose() * local_impulse(pc, impulse);
 }
 
-void Compliance::apply_correction(const Eigen::Ref<const VecX>& impulse,
-                                  std::span<Component* const> components) const {
+std::vector<VecX> Compliance::velocity_changes(const Eigen::Ref<const VecX>& impulse,
+                                               std::span<Component* const> components) const {
   if (components.size() != per_component_.size()) {
-    throw std::invalid_argument("Compliance::apply_correction: not the constructor's components");
+    throw std::invalid_argument("Compliance: not the constructor's components");
   }
   if (!impulse.allFinite()) {
-    throw NumericalError("Compliance::apply_correction: the impulse is not finite");
+    throw NumericalError("Compliance::velocity_changes: the impulse is not finite");
   }
   const VecX lambda = impulse;  // one copy shared read-only by the parallel tasks
+  std::vector<VecX> dv(components.size());
   for_each_component(touched_.size(), [&](std::size_t t) {
     const int c = touched_[t];
-    components[c]->apply_impulse(generalized_impulse(c, lambda));
+    dv[static_cast<std::size_t>(c)] =
+        components[c]->velocity_change(generalized_impulse(c, lambda));
   });
+  return dv;
+}
+
+void Compliance::apply_velocity_changes(const std::vector<VecX>& velocity_changes,
+                                        std::span<Component* const> components) const {
+  if (components.size() != per_component_.size() ||
+      velocity_changes.size() != per_component_.size()) {
+    throw std::invalid_argument("Compliance: not the constructor's components");
+  }
+  for_each_component(touched_.size(), [&](std::size_t t) {
+    const int c = touched_[t];
+    components[c]->apply_velocity_change(velocity_changes[static_cast<std::size_t>(c)]);
+  });
+}
+
+void Compliance::apply_correction(const Eigen::Ref<const VecX>& impulse,
+                                  std::span<Component* const> components) const {
+  apply_velocity_changes(velocity_changes(impulse, components), components);
 }
 
 }  // namespace filosim

@@ -11,10 +11,11 @@
 // parallel (oneTBB); W is summed serially in component order, so its bits do not depend on the
 // thread count.
 //
-// The correction of component c, Δv_c = A_c⁻¹ H_cᵀ λ_c, goes through
-// Component::apply_impulse(H_cᵀ λ_c): one more solve per component with the same operator
-// (~4 nnz(L) flops for a body, O(36 n) for a beam chain), the only way the Component interface
-// moves a component (rotations advance through its exponential map).
+// The correction of component c, Δv_c = A_c⁻¹ H_cᵀ λ_c (Component::velocity_change: one more
+// solve per component with the same operator, ~4 nnz(L) flops for a body, O(36 n) for a beam
+// chain), is computed before it is applied (Component::apply_velocity_change, the only way the
+// Component interface moves a component; rotations advance through its exponential map), so
+// that rows left out of W can be evaluated at it first (sim/deferred_rows.h).
 #include <span>
 #include <vector>
 
@@ -57,9 +58,15 @@ class Compliance {
 
   /// g_c = H_cᵀ λ_c, the generalised impulse on component c; λ has row_count entries [pN·s].
   VecX generalized_impulse(int component, const Eigen::Ref<const VecX>& impulse) const;
-  /// Applies Δv_c = A_c⁻¹ H_cᵀ λ_c to every touched component through apply_impulse(), in
-  /// parallel (each component alone). `components` is the list given to the constructor.
-  /// Throws NumericalError if λ is not finite (nothing is applied then).
+  /// Δv_c = A_c⁻¹ H_cᵀ λ_c of every touched component, in parallel (each component alone),
+  /// indexed like `components`, the list given to the constructor; empty for the untouched
+  /// ones. Nothing moves. Throws NumericalError if λ is not finite.
+  std::vector<VecX> velocity_changes(const Eigen::Ref<const VecX>& impulse,
+                                     std::span<Component* const> components) const;
+  /// Applies velocity_changes()'s result to every touched component, in parallel.
+  void apply_velocity_changes(const std::vector<VecX>& velocity_changes,
+                              std::span<Component* const> components) const;
+  /// apply_velocity_changes(velocity_changes(λ)).
   void apply_correction(const Eigen::Ref<const VecX>& impulse,
                         std::span<Component* const> components) const;
 

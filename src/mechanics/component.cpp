@@ -41,6 +41,16 @@ void for_each_component(std::size_t count, const std::function<void(std::size_t)
   group.wait();
 }
 
+VecX Component::velocity_change(const Eigen::Ref<const VecX>& generalized_impulse) const {
+  MatX dv(dof_count(), 1);
+  solve(generalized_impulse, dv);
+  return dv.col(0);
+}
+
+void Component::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) {
+  apply_velocity_change(velocity_change(generalized_impulse));
+}
+
 MatX Component::compliance(const SparseRowMatrix& rows) const {
   const MatX rhs = MatX(rows.transpose());
   MatX response(rhs.rows(), rhs.cols());

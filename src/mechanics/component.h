@@ -66,10 +66,17 @@ class Component {
   /// substitution work, and symmetric by construction.
   virtual MatX compliance(const SparseRowMatrix& rows) const;
 
-  /// The constraint correction for a generalised impulse g = Hᵀλ (dof_count() entries):
-  /// Δv = A⁻¹ g, v += Δv, x += h Δv; rotations are taken from the step's start by the whole
-  /// step's velocity, q = exp(h ω) q_t (beam_chain.h says why).
-  virtual void apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) = 0;
+  /// The constraint correction's velocity change for a generalised impulse g = Hᵀλ
+  /// (dof_count() entries): Δv = A⁻¹ g, through solve(). Nothing moves.
+  VecX velocity_change(const Eigen::Ref<const VecX>& generalized_impulse) const;
+
+  /// The constraint correction of a velocity change Δv (velocity_change()): v += Δv,
+  /// x += h Δv; rotations are taken from the step's start by the whole step's velocity,
+  /// q = exp(h ω) q_t (beam_chain.h says why).
+  virtual void apply_velocity_change(const Eigen::Ref<const VecX>& velocity_change) = 0;
+
+  /// apply_velocity_change(velocity_change(g)).
+  void apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse);
 
   /// ½ vᵀ M v with the (floored) mass matrix [pN·µm].
   virtual double kinetic_energy() const = 0;

@@ -164,8 +164,8 @@ cholmod_dense dense_view(const Eigen::Ref<const MatX>& m) {
 // does, with L's values lx and y in T; gather holds f.maxesize entries.
 template <class T>
 void supernodal_substitution(const cholmod_factor& f, const T* lx, T* y, T* gather) {
-  using Block = Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>, 0,
-                           Eigen::OuterStride<>>;
+  using Block =
+      Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>, 0, Eigen::OuterStride<>>;
   using Vector = Eigen::Map<Eigen::Matrix<T, Eigen::Dynamic, 1>>;
   const int* super = static_cast<const int*>(f.super);
   const int* pi = static_cast<const int*>(f.pi);
@@ -215,11 +215,11 @@ void SparseCholesky::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> o
          out.cols() == rhs.cols());
   if (rhs.cols() == 0) return;
   if (rhs.cols() == 1) {
-    // One right-hand side by the substitution above: cholmod_solve2 makes a BLAS-2 call per
-    // supernode for it, and each such OpenBLAS call takes a process-wide lock for its buffer,
-    // which the bodies' corrections, side by side, queue on (the two-cell paper scene's first
-    // 30 frames: 12 % of all samples under the correction, two thirds of them in OpenBLAS's
-    // allocator and locks).
+    // One right-hand side by the substitution above: cholmod_solve2 makes two OpenBLAS calls
+    // per supernode for it (dtrsv, dgemv), each taking a buffer from OpenBLAS's allocator
+    // under a process-wide lock, on which the bodies' corrections side by side also wait. The
+    // two-cell paper scene's first 30 frames, 4 alternating pairs: the response 0.90-0.93 of
+    // its time through cholmod_solve2.
     const cholmod_factor& f = *cholmod_->factor;
     const int* perm = static_cast<const int*>(f.Perm);
     double* y = cholmod_->work_double.data();

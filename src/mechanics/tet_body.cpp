@@ -388,7 +388,7 @@ VecX TetBody::free_part(const VecX& full) const {
   return free;
 }
 
-void TetBody::set_free_part(const VecX& free, VecX& full) const {
+void TetBody::set_free_part(const Eigen::Ref<const VecX>& free, VecX& full) const {
   for (Eigen::Index i = 0; i < node_count(); ++i) {
     const Eigen::Index d = dof_index(i);
     if (d >= 0) full.segment<3>(3 * i) = free.segment<3>(d);
@@ -478,16 +478,14 @@ MatX TetBody::compliance(const SparseRowMatrix& rows) const {
   return rest_compliance_.quadratic_form(rest_rows);
 }
 
-void TetBody::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) {
-  assert(generalized_impulse.size() == dof_count() && last_step_s_ > 0.0);
+void TetBody::apply_velocity_change(const Eigen::Ref<const VecX>& velocity_change) {
+  assert(velocity_change.size() == dof_count() && last_step_s_ > 0.0);
   // The core's reactions below apply K at state_, which must still be the free motion's start
   // (the rotations its reactions were formed with): nothing may evaluate the element state at
   // the moved positions between the free motion and the correction.
   assert(!state_current_);
   VecX dv = VecX::Zero(3 * node_count());
-  MatX dv_free(dof_count(), 1);
-  solve(generalized_impulse, dv_free);
-  set_free_part(dv_free.col(0), dv);
+  set_free_part(velocity_change, dv);
   const Eigen::Map<const Mat3X> dv_nodes(dv.data(), 3, node_count());
   velocities_ += dv_nodes;
   positions_ += last_step_s_ * dv_nodes;

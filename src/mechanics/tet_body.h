@@ -70,9 +70,9 @@ class TetBody final : public Component {
   void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const override;
   /// exact: one forward substitution with this step's factor
   /// (SparseCholesky::inverse_quadratic_form); warped: H Ã⁻¹ Hᵀ from the rest compliance cache.
-  /// solve(), compliance() and apply_impulse() use the same operator (A⁻¹ or Ã⁻¹).
+  /// solve(), compliance() and velocity_change() use the same operator (A⁻¹ or Ã⁻¹).
   MatX compliance(const SparseRowMatrix& rows) const override;
-  void apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) override;
+  void apply_velocity_change(const Eigen::Ref<const VecX>& velocity_change) override;
   double kinetic_energy() const override;
   double elastic_energy() const override;
 
@@ -184,7 +184,7 @@ class TetBody final : public Component {
   void warped_precondition(const VecX& r, VecX& out) const;
   void rotate_free(Eigen::Ref<MatX> v, bool transpose) const;  // v ← R v or Rᵀ v
   StepStatus solve_free_motion(const VecX& b_free, double alpha, double beta, VecX& dv_free);
-  void set_free_part(const VecX& free, VecX& full) const;  // dof_count() -> 3n, core untouched
+  void set_free_part(const Eigen::Ref<const VecX>& free, VecX& full) const;  // dof_count() -> 3n, core untouched
 
   TetMesh mesh_;
   LameParameters lame_;

@@ -38,13 +38,12 @@ void LinearTestComponent::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<Ma
   out = factor_.solve(rhs);
 }
 
-void LinearTestComponent::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) {
-  if (generalized_impulse.size() != dof_count()) {
-    throw std::invalid_argument("LinearTestComponent::apply_impulse: wrong size");
+void LinearTestComponent::apply_velocity_change(const Eigen::Ref<const VecX>& velocity_change) {
+  if (velocity_change.size() != dof_count()) {
+    throw std::invalid_argument("LinearTestComponent::apply_velocity_change: wrong size");
   }
-  const VecX dv = factor_.solve(generalized_impulse);
-  v_ += dv;
-  x_ += h_ * dv;
+  v_ += velocity_change;
+  x_ += h_ * velocity_change;
 }
 
 double LinearTestComponent::kinetic_energy() const { return 0.5 * v_.dot(mass_.asDiagonal() * v_); }

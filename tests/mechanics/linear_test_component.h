@@ -23,7 +23,7 @@ class LinearTestComponent : public Component {
   Eigen::Index dof_count() const override { return mass_.size(); }
   StepStatus free_motion() override;
   void solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> out) const override;
-  void apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) override;
+  void apply_velocity_change(const Eigen::Ref<const VecX>& velocity_change) override;
   double kinetic_energy() const override;
   double elastic_energy() const override;
 
