@@ -93,6 +93,9 @@ struct SolverSettings {
   bool warm_start = true;
   double alarm_distance_um = 0.3;     ///< pairs closer than this get a contact row; > contact
   double contact_distance_um = 0.01;  ///< gap kept between surfaces; > 0
+  /// Contact rows whose free gap exceeds contact_distance by more than this start outside the
+  /// step's constraint problem and are checked at its correction (sim/deferred_rows.h) [µm]; > 0
+  double defer_margin_um = 0.05;
   ComplianceMode compliance = ComplianceMode::warped;
   /// warped: relative error (energy norm) the bodies' free-motion conjugate gradients stop at;
   /// in (0, 1)

@@ -217,7 +217,8 @@ std::string write_resolved_scene(const Scene& s) {
       << "\nwarm_start = " << boolean(v.warm_start)
       << "\nalarm_distance = " << q(v.alarm_distance_um, Dimension::length)
       << "\ncontact_distance = " << q(v.contact_distance_um, Dimension::length)
-      << "\ncompliance = \"" << (v.compliance == ComplianceMode::exact ? "exact" : "warped")
+      << "\ndefer_margin = " << q(v.defer_margin_um, Dimension::length) << "\ncompliance = \""
+      << (v.compliance == ComplianceMode::exact ? "exact" : "warped")
       << "\"\nfree_motion_tolerance = " << num(v.free_motion_tolerance)
       << "\nthreads = " << v.threads << "\nmin_mass_ratio = " << num(v.min_mass_ratio)
       << "\nmin_damping_ratio = " << num(v.min_damping_ratio)

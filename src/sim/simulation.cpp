@@ -18,6 +18,7 @@
 #include "mechanics/lcp_problem.h"
 #include "mechanics/pgs.h"
 #include "sim/contact_rows.h"
+#include "sim/deferred_rows.h"
 #include "sim/mechanical_model.h"
 #include "sim/motion_guard.h"
 #include "sim/root_attachment.h"
@@ -36,7 +37,6 @@ struct Simulation::Impl {
   void measure_contacts();
   void make_rows();
   PgsResult solve_rows();
-  void cap_impulses(const LcpProblem& problem);
   void record_response(const PgsResult& result);
   void finish_record();
   std::string cells_of(const std::vector<int>& components) const;
@@ -142,40 +142,32 @@ void Simulation::Impl::make_rows() {
   violation_after.resize(0);
 }
 
-// W = h Σ H A⁻¹ Hᵀ, projected Gauss–Seidel for λ, the correction A⁻¹ Hᵀ λ of every component.
+// W = h Σ H A⁻¹ Hᵀ, projected Gauss–Seidel for λ, the correction A⁻¹ Hᵀ λ of every component,
+// with the contact rows far from touching checked at the correction rather than solved
+// (sim/deferred_rows.h). The rows are reordered: those of the final problem first.
 PgsResult Simulation::Impl::solve_rows() {
-  Compliance compliance(rows, model.components(), scene.info.time_step_s);
-  const LcpProblem problem = make_lcp_problem(rows, compliance.take_matrix());
-  impulse = scene.solver.warm_start ? memory.starting_impulse(rows) : VecX();
-  const PgsResult result = solve_pgs(problem, pgs, impulse);
-  if (result.outcome == PgsOutcome::not_finite) {
+  VecX start = scene.solver.warm_start ? memory.starting_impulse(rows)
+                                       : VecX::Zero(static_cast<Eigen::Index>(rows.size()));
+  DeferredSolution solved =
+      solve_deferring_far_rows(rows, record.equality_rows, std::move(start), model.components(),
+                               scene.info.time_step_s, pgs, scene.solver.defer_margin_um);
+  if (solved.result.outcome == PgsOutcome::not_finite) {
     throw NumericalError("step " + std::to_string(step) +
                          ": NaN or Inf in the constraint problem of " +
-                         cells_of(components_of(rows, result.involved_rows)));
+                         cells_of(components_of(rows, solved.result.involved_rows)));
   }
-  if (result.outcome == PgsOutcome::infeasible) cap_impulses(problem);
-  compliance.apply_correction(impulse, model.components());
+  impulse = std::move(solved.impulse);
+  violation_after = std::move(solved.violation);
   memory.remember(rows, impulse);
-  violation_after = violations(problem, impulse);
-  return result;
-}
-
-// An infeasible step that goes on (solver.on_infeasible = "continue") does so with its impulses
-// scaled down, all by one factor, until no row carries more than solver.max_contact_force:
-// where the constraints cannot be met the surfaces give way, the roots stretch, but nothing is
-// thrown by forces no cell can exert. A step certified without such forces (cores driven into
-// each other) keeps the best λ found.
-void Simulation::Impl::cap_impulses(const LcpProblem& problem) {
-  double largest = 0;
-  for (Eigen::Index i = 0; i < impulse.size(); ++i) {
-    largest = std::max(largest, std::abs(impulse[i]) / problem.residual_scale[i]);
-  }
-  if (largest > pgs.impulse_limit) impulse *= pgs.impulse_limit / largest;
+  record.deferred_rows = static_cast<int>(solved.deferred);
+  record.response_rounds = solved.rounds;
+  return solved.result;
 }
 
 // The response's figures, and what an infeasible or unconverged step does (simulation.h).
 void Simulation::Impl::record_response(const PgsResult& result) {
-  // Sweeps and subspace CG iterations alike: the work that solver.max_iterations bounds.
+  // Sweeps and subspace CG iterations alike, of all its solves: the work that
+  // solver.max_iterations bounds (for each solve).
   record.pgs_iterations = result.iterations + result.subspace_iterations;
   record.pgs_residual_um = result.residual_um;
   record.pgs_converged = result.converged();

@@ -10,6 +10,8 @@ void MechanicsTotals::add(const StepRecord& r, int max_iterations, int bodies) {
   body_cg_iterations_sum += r.body_cg_iterations;
   body_factorizations += r.body_factorizations;
   contact_rows_total += r.contact_rows;
+  deferred_rows_total += r.deferred_rows;
+  steps_resolved += r.response_rounds > 1;
   seconds_dynamics += r.ms_dynamics / 1e3;
   seconds_detection += r.ms_detection / 1e3;
   seconds_response += r.ms_response / 1e3;

@@ -22,10 +22,15 @@ struct StepTime {
 };
 
 struct StepRecord {
-  long step = 0;          ///< from 1
-  int frame = 0;          ///< the frame the step leads to: ceil(step / steps_per_frame)
-  double time_s = 0.0;    ///< at the end of the step
-  int contact_rows = 0;   ///< Signorini rows (one per contact record)
+  long step = 0;         ///< from 1
+  int frame = 0;         ///< the frame the step leads to: ceil(step / steps_per_frame)
+  double time_s = 0.0;   ///< at the end of the step
+  int contact_rows = 0;  ///< Signorini rows (one per contact record)
+  /// Contact rows left out of the step's final constraint problem, checked at its correction
+  /// instead (sim/deferred_rows.h), and how many times the problem was solved (1 unless a
+  /// deferred row was violated).
+  int deferred_rows = 0;
+  int response_rounds = 0;
   int equality_rows = 0;  ///< root rows
   int pgs_iterations = 0;
   double pgs_residual_um = 0.0;  ///< largest row residual at exit
@@ -64,6 +69,8 @@ struct StepRecord {
 struct MechanicsTotals {
   long steps = 0;
   long contact_rows_total = 0;  ///< run.json contacts_total
+  long deferred_rows_total = 0;
+  long steps_resolved = 0;  ///< steps whose problem was solved more than once
   double max_penetration_um = 0.0;
   double max_attachment_error_um = 0.0;
   double pgs_iterations_sum = 0.0;

@@ -2,6 +2,8 @@ set(FILOSIM_SIM_TEST_SUPPORT sim_fixtures.cpp surface_audit.cpp)
 
 filosim_add_test_suite(sim
   SOURCES ${FILOSIM_SIM_TEST_SUPPORT}
+          ../mechanics/linear_test_component.cpp
+          test_deferred_rows.cpp
           test_drivers.cpp
           test_core_trajectory.cpp
           test_filopodium_contact.cpp

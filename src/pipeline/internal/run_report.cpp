@@ -74,6 +74,8 @@ nlohmann::json stage_report(const StageClock& clock) {
 nlohmann::json mechanics_report(const MechanicsTotals& t) {
   return {{"steps", t.steps},
           {"contacts_total", t.contact_rows_total},
+          {"deferred_rows_total", t.deferred_rows_total},
+          {"steps_resolved", t.steps_resolved},
           {"max_penetration_um", t.max_penetration_um},
           {"max_attachment_error_um", t.max_attachment_error_um},
           {"pgs_iterations_mean", t.pgs_iterations_mean()},

@@ -94,6 +94,10 @@ void read_solver(TableReader& root, Scene& scene) {
   if (t.has("alarm_distance") && !scene.effects.collisions.any()) {
     t.warning("alarm_distance", "is set but effects.collisions is empty");
   }
+  s.defer_margin_um = positive_quantity(t, "defer_margin", Dimension::length, 0.05);
+  if (t.has("defer_margin") && !scene.effects.collisions.any()) {
+    t.warning("defer_margin", "is set but effects.collisions is empty");
+  }
   if (auto mode = t.choice("compliance", {"exact", "warped"})) {
     s.compliance = *mode == "exact" ? ComplianceMode::exact : ComplianceMode::warped;
   }
