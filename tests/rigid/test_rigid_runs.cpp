@@ -51,6 +51,8 @@ std::vector<std::vector<std::string>> read_csv(const fs::path& file) {
 // The keys run.json's "mechanics" has for either engine (docs/outputs.md).
 const std::set<std::string> kMechanicsKeys = {"steps",
                                               "contacts_total",
+                                              "deferred_rows_total",
+                                              "steps_resolved",
                                               "max_penetration_um",
                                               "max_attachment_error_um",
                                               "pgs_iterations_mean",

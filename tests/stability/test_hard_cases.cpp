@@ -196,11 +196,14 @@ TEST(HardCaseTrapped, ContinuesWithCappedForcesAndCountsTheSteps) {
 
 // The trap with its filopodium lightened, as filopodia are by default: with so little inertia,
 // once the surfaces close it is squeezed out sideways, by micrometres in one step (4.7 and
-// 14.1 µm at steps 150 and 152 in builds that differ in the last bits), farther than contacts
-// linearised over one step can follow. The motion guard stops
-// the run there with exit code 1, naming the filopodium and the bound, and keeps every frame
-// written.
-TEST(HardCaseTrapped, ALightenedFilopodiumSqueezedOutStopsAtTheMotionGuard) {
+// 14.1 µm at steps 150 and 152 in builds that differ in the last bits, 7.8 µm at step 151 with
+// every contact row in the problem), farther than contacts linearised over one step can follow,
+// or the solver finds no forces within solver.max_contact_force for that step (step 150 with
+// the far rows deferred, solver.defer_margin): the step is nearly singular, and which of the
+// two its solver's path meets first is not a property of the scene. Either way the run stops
+// with exit code 1, saying why (the motion guard names the filopodium and the bound, the
+// infeasible step both cells and the force limit), and keeps every frame written.
+TEST(HardCaseTrapped, ALightenedFilopodiumSqueezedStopsTheRunSayingWhy) {
   const fs::path dir = fresh_folder("hard-trapped-light");
   std::string scene = file_contents(hard_scene("trapped_filopodium"));
   const std::string whole = "\nfilopodium_min_damping_ratio = 0";
@@ -209,7 +212,12 @@ TEST(HardCaseTrapped, ALightenedFilopodiumSqueezedOutStopsAtTheMotionGuard) {
   const ProcessResult r =
       run_filosim({"run", write_text(dir, "scene.toml", scene).string(), "-o", out.string()});
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  for (const char* part : {"cell1.fil1", "solver.max_step_motion"}) {
+  const bool guarded = r.err.find("solver.max_step_motion") != std::string::npos;
+  const std::vector<const char*> why =
+      guarded ? std::vector<const char*>{"cell1.fil1", "solver.max_step_motion"}
+              : std::vector<const char*>{"cannot all be met", "cell 1", "cell 2",
+                                         "solver.max_contact_force"};
+  for (const char* part : why) {
     EXPECT_NE(r.err.find(part), std::string::npos) << part << " in " << r.err;
   }
   const nlohmann::json report = run_report(out);
