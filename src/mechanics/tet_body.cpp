@@ -283,6 +283,7 @@ void TetBody::evaluate_elements(const Mat3X& x, ElementState& state) const {
   state.polar.resize(rest_.size());
   state.rotated_gradients.resize(rest_.size());
   state.forces.resize(rest_.size());
+  state.energies.resize(rest_.size());
   tbb::parallel_for(
       tbb::blocked_range<size_t>(0, rest_.size()), [&](const tbb::blocked_range<size_t>& range) {
         for (size_t e = range.begin(); e != range.end(); ++e) {
@@ -291,6 +292,7 @@ void TetBody::evaluate_elements(const Mat3X& x, ElementState& state) const {
           state.polar[e] = polar;
           state.rotated_gradients[e] = polar.rotation * rest_[e].shape_gradients;
           state.forces[e] = tet_force(rest_[e], lame_, polar);
+          state.energies[e] = tet_energy(rest_[e], lame_, polar);
         }
       });
 }
@@ -507,10 +509,11 @@ double TetBody::kinetic_energy() const {
 }
 
 double TetBody::elastic_energy() const {
-  // The state at these positions is the next free motion's start: evaluated once for both.
+  // The state at these positions is the next free motion's start: evaluated once for both, the
+  // elements' energies in its parallel pass, summed here in tetrahedron order.
   update_element_state();
   double energy = 0.0;
-  for (size_t e = 0; e < rest_.size(); ++e) energy += tet_energy(rest_[e], lame_, state_.polar[e]);
+  for (const double e : state_.energies) energy += e;
   return energy;
 }
 

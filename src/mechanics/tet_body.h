@@ -155,6 +155,7 @@ class TetBody final : public Component {
     std::vector<PolarRotation> polar;
     std::vector<Mat34> rotated_gradients;
     std::vector<Mat34> forces;
+    std::vector<double> energies;  ///< per tetrahedron [pN·µm]
   };
   void evaluate_elements(const Mat3X& x, ElementState& state) const;
   Mat34 element_positions(const Mat3X& x, size_t e) const;

@@ -231,9 +231,17 @@ void Simulation::Impl::finish_record() {
     record.body_cg_iterations += model.body(c).last_free_motion_iterations();
     record.body_factorizations += model.body(c).last_free_motion_factorized();
   }
-  for (Component* c : model.components()) {
-    record.kinetic_energy += c->kinetic_energy();
-    record.elastic_energy += c->elastic_energy();
+  // Each component alone, in parallel (a body's energy evaluates its element state, which the
+  // next free motion reuses), summed in component order.
+  const auto components = model.components();
+  std::vector<double> kinetic(components.size()), elastic(components.size());
+  for_each_component(components.size(), [&](std::size_t i) {
+    kinetic[i] = components[i]->kinetic_energy();
+    elastic[i] = components[i]->elastic_energy();
+  });
+  for (std::size_t i = 0; i < components.size(); ++i) {
+    record.kinetic_energy += kinetic[i];
+    record.elastic_energy += elastic[i];
   }
 }
 
@@ -337,10 +345,14 @@ const StepRecord& Simulation::step() {
   s.make_rows();
   if (!s.rows.empty()) s.record_response(s.solve_rows());
   s.record.ms_response = 1e3 * clock.seconds();
+  // The step's end counts as dynamics: the motion guard, and the bodies' element state at the
+  // new positions (rotations, forces), which the energies read and the next free motion reuses.
+  clock.restart();
   s.guard.check(s.model, s.step, s.scene.solver.max_step_motion_um,
                 [&s](int id) { return s.index.name(id); });
   s.count_fast_filopodia();
   s.finish_record();
+  s.record.ms_dynamics += 1e3 * clock.seconds();
   s.totals.add(s.record, s.scene.solver.max_iterations, s.model.body_count());
   return s.record;
 }
