@@ -104,6 +104,14 @@ DeferredSolution solve_deferring_far_rows(std::vector<ConstraintRow>& rows,
     out.result.iterations = sweeps;
     out.result.subspace_iterations = subspace_iterations;
     if (out.result.outcome == PgsOutcome::not_finite) return out;
+    if (!out.result.converged() && in_problem < m) {
+      // Only a converged solve is worth checking: the verdict on a step that does not converge
+      // or cannot be met is the whole problem's (max_iterations is counted in sweeps of W, and
+      // with rows left out each subspace step costs more of them).
+      start.head(in_problem) = lambda;
+      in_problem = m;
+      continue;
+    }
     if (out.result.outcome == PgsOutcome::infeasible)
       cap_impulses(problem, pgs.impulse_limit, lambda);
     const std::vector<VecX> dv = compliance.velocity_changes(lambda, components);

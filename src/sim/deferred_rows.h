@@ -14,6 +14,8 @@
 // and the correction is applied. Otherwise every deferred row that the correction brought
 // within that margin joins the problem and it is solved again from its last λ; after
 // max_deferral_rounds rounds the rest joins too, so a step ends with a solution of all its rows.
+// A solve that does not converge (max_iterations, infeasible) with rows left out is done again
+// with every row: the verdict on such a step is the whole problem's, as without deferral.
 //
 //   DeferredSolution s = solve_deferring_far_rows(rows, first_contact, warm_start, components,
 //                                                 h, pgs, solver.defer_margin);

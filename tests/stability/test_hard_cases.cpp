@@ -198,9 +198,10 @@ TEST(HardCaseTrapped, ContinuesWithCappedForcesAndCountsTheSteps) {
 // once the surfaces close it is squeezed out sideways, by micrometres in one step (4.7 and
 // 14.1 µm at steps 150 and 152 in builds that differ in the last bits, 7.8 µm at step 151 with
 // every contact row in the problem), farther than contacts linearised over one step can follow,
-// or the solver finds no forces within solver.max_contact_force for that step (step 150 with
-// the far rows deferred, solver.defer_margin): the step is nearly singular, and which of the
-// two its solver's path meets first is not a property of the scene. Either way the run stops
+// or the solver finds no forces within solver.max_contact_force for that step (step 149 when the
+// whole problem is solved from the forces of the problem without its far rows,
+// solver.defer_margin): the step is nearly singular, and which of the two its solver's path
+// meets first is not a property of the scene. Either way the run stops
 // with exit code 1, saying why (the motion guard names the filopodium and the bound, the
 // infeasible step both cells and the force limit), and keeps every frame written.
 TEST(HardCaseTrapped, ALightenedFilopodiumSqueezedStopsTheRunSayingWhy) {
