@@ -221,6 +221,7 @@ void SparseCholesky::solve(const Eigen::Ref<const MatX>& rhs, Eigen::Ref<MatX> o
     // two-cell paper scene's first 30 frames, 4 alternating pairs: the response 0.90-0.93 of
     // its time through cholmod_solve2.
     const cholmod_factor& f = *cholmod_->factor;
+    assert(f.is_super);  // forced by Cholmod()
     const int* perm = static_cast<const int*>(f.Perm);
     double* y = cholmod_->work_double.data();
     for (Eigen::Index i = 0; i < size_; ++i) y[i] = rhs(perm[i], 0);

@@ -28,7 +28,7 @@ struct StepRecord {
   int contact_rows = 0;  ///< Signorini rows (one per contact record)
   /// Contact rows left out of the step's final constraint problem, checked at its correction
   /// instead (sim/deferred_rows.h), and how many times the problem was solved (1 unless a
-  /// deferred row was violated).
+  /// deferred row was violated, or a solve with rows left out did not converge).
   int deferred_rows = 0;
   int response_rounds = 0;
   int equality_rows = 0;  ///< root rows
