@@ -33,8 +33,7 @@ class TetLocator {
   /// outside the mesh. A point on a shared face or within `tolerance` (in barycentric units)
   /// outside a tetrahedron is found too; of several candidates, the one in which p is deepest
   /// (largest smallest coordinate) wins, ties to the lower index.
-  std::optional<TetEmbedding> locate(const Vec3& p,
-                                     double tolerance = barycentric_tolerance) const;
+  std::optional<TetEmbedding> locate(const Vec3& p, double tolerance = barycentric_tolerance) const;
 
  private:
   const TetMesh& mesh_;

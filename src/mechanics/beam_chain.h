@@ -68,8 +68,8 @@ class BeamChain final : public Component {
   /// Node i's rotation at the start of the step under way or last made (q_t, before
   /// free_motion() moved it), and the rotation vector h ω its current velocity turns it by from
   /// there: within a step the node's rotation is exp(h ω) q_t, after the free motion and after
-  /// every correction (apply_velocity_change()). Before the first step and after set_state(), q_t is
-  /// the current rotation.
+  /// every correction (apply_velocity_change()). Before the first step and after set_state(), q_t
+  /// is the current rotation.
   const Quat& step_start_rotation(Eigen::Index i) const { return step_start_rotations_[i]; }
   Vec3 rotation_since_step_start(Eigen::Index i) const;
   /// Replaces the state (e.g. on resume); rotations are normalised.

@@ -42,9 +42,9 @@ void for_each_component(std::size_t count, const std::function<void(std::size_t)
 }
 
 VecX Component::velocity_change(const Eigen::Ref<const VecX>& generalized_impulse) const {
-  MatX dv(dof_count(), 1);
+  VecX dv(dof_count());
   solve(generalized_impulse, dv);
-  return dv.col(0);
+  return dv;
 }
 
 void Component::apply_impulse(const Eigen::Ref<const VecX>& generalized_impulse) {

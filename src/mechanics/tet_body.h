@@ -185,7 +185,8 @@ class TetBody final : public Component {
   void warped_precondition(const VecX& r, VecX& out) const;
   void rotate_free(Eigen::Ref<MatX> v, bool transpose) const;  // v ← R v or Rᵀ v
   StepStatus solve_free_motion(const VecX& b_free, double alpha, double beta, VecX& dv_free);
-  void set_free_part(const Eigen::Ref<const VecX>& free, VecX& full) const;  // dof_count() -> 3n, core untouched
+  // dof_count() entries -> 3n, the core's left untouched.
+  void set_free_part(const Eigen::Ref<const VecX>& free, VecX& full) const;
 
   TetMesh mesh_;
   LameParameters lame_;

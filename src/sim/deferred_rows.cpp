@@ -36,6 +36,17 @@ Eigen::Index partition_rows(std::vector<ConstraintRow>& rows, std::vector<VecX*>
   return kept;
 }
 
+// Where the constraints cannot be met the surfaces give way and the roots stretch, but nothing
+// is thrown by forces no cell can exert. A step certified without such forces (cores driven
+// into each other) keeps the best λ found.
+void cap_impulses(const LcpProblem& problem, double limit, VecX& lambda) {
+  double largest = 0;
+  for (Eigen::Index i = 0; i < lambda.size(); ++i) {
+    largest = std::max(largest, std::abs(lambda[i]) / problem.residual_scale[i]);
+  }
+  if (largest > limit) lambda *= limit / largest;
+}
+
 }  // namespace
 
 Eigen::Index defer_far_rows(std::vector<ConstraintRow>& rows, VecX& start,
@@ -66,21 +77,6 @@ Eigen::Index admit_deferred_rows(std::vector<ConstraintRow>& rows, VecX& start, 
   return partition_rows(rows, {&start, &violation}, in_problem,
                         [&](Eigen::Index i) { return violation[i] <= defer_violation; });
 }
-
-namespace {
-
-// Where the constraints cannot be met the surfaces give way and the roots stretch, but nothing
-// is thrown by forces no cell can exert. A step certified without such forces (cores driven
-// into each other) keeps the best λ found.
-void cap_impulses(const LcpProblem& problem, double limit, VecX& lambda) {
-  double largest = 0;
-  for (Eigen::Index i = 0; i < lambda.size(); ++i) {
-    largest = std::max(largest, std::abs(lambda[i]) / problem.residual_scale[i]);
-  }
-  if (largest > limit) lambda *= limit / largest;
-}
-
-}  // namespace
 
 DeferredSolution solve_deferring_far_rows(std::vector<ConstraintRow>& rows,
                                           Eigen::Index first_contact, VecX start,
